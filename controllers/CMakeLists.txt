@@ -1,0 +1,8 @@
+# ppcbed_controllers: one folder per family, one explicit registry.
+add_library(ppcbed_controllers
+  registry.cc
+  classic/saturated_pid.cc
+)
+target_include_directories(ppcbed_controllers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ppcbed_controllers PUBLIC ppcbed_core)
+target_compile_options(ppcbed_controllers PRIVATE ${PPCBED_WARNINGS})

@@ -1,0 +1,28 @@
+// The explicit registry of controllers (no static self-registration): the CLI and the
+// scenario loader choose from it by `controller.name`.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "controller.h"
+#include "yaml_section.h"
+
+namespace ppcbed {
+
+struct ControllerEntry {
+  std::string name;
+  std::string summary;  // one line for `ppcbed list`
+  // Reads the entry's parameters from the `controller:` section and builds the controller.
+  std::function<std::unique_ptr<Controller>(YamlSection& params, int plant_order)> make;
+};
+
+const std::vector<ControllerEntry>& ControllerRegistry();
+
+// Reads `name` and the parameters from `section`, rejects unknown keys and locates any
+// ParameterError at its key's line. Throws ConfigError.
+std::unique_ptr<Controller> MakeController(YamlSection& section, int plant_order);
+
+}  // namespace ppcbed

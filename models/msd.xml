@@ -1,0 +1,61 @@
+<!-- Mass-spring-damper with a saturated motor (paper Section V, after Wen et al. 2011).
+     x1 = qpos of joint "slide" [m] (0 = spring at rest), x2 = qvel [m/s].
+     Plant: m x1'' = Sat(v) - k x1 - c x2 + d(t), m = 1 kg, k = 8 N/m, c = 2 N s/m.
+     The saturation |u| <= 20 N lives here, in the motor's ctrlrange; ppcbed reads it from
+     the model. The disturbance d(t) enters through qfrc_applied on the joint's DoF, not
+     through the motor, so it is never saturated. -->
+<mujoco model="msd">
+  <compiler angle="radian"/>
+  <option timestep="0.001" integrator="RK4" gravity="0 0 -9.81">
+    <flag contact="disable"/>
+  </option>
+
+  <visual>
+    <global offwidth="1280" offheight="720" azimuth="90" elevation="-15"/>
+    <quality offsamples="0"/>
+    <headlight ambient="0.35 0.35 0.35" diffuse="0.6 0.6 0.6"/>
+  </visual>
+
+  <asset>
+    <texture name="grid" type="2d" builtin="checker" rgb1="0.82 0.84 0.86" rgb2="0.72 0.74 0.77"
+             width="256" height="256"/>
+    <material name="floor" texture="grid" texrepeat="8 8"/>
+  </asset>
+
+  <default>
+    <geom contype="0" conaffinity="0"/>
+  </default>
+
+  <worldbody>
+    <light pos="0 -2 3" dir="0 0.6 -1" directional="true"/>
+    <geom name="floor" type="plane" size="3 1 0.05" material="floor"/>
+    <geom name="rail" type="box" pos="0 0 0.02" size="1.9 0.03 0.02" rgba="0.45 0.45 0.5 1"/>
+    <geom name="wall" type="box" pos="-1.95 0 0.35" size="0.05 0.4 0.35" rgba="0.55 0.45 0.4 1"/>
+    <site name="spring_anchor" pos="-1.9 0 0.15" size="0.02"/>
+
+    <body name="mass" pos="0 0 0.15">
+      <joint name="slide" type="slide" axis="1 0 0" stiffness="8" damping="2" springref="0"
+             limited="false" armature="0" frictionloss="0"/>
+      <inertial pos="0 0 0" mass="1" diaginertia="0.01 0.01 0.01"/>
+      <geom name="block" type="box" size="0.1 0.1 0.1" rgba="0.2 0.45 0.8 1"/>
+      <site name="spring_end" pos="-0.1 0 0" size="0.02"/>
+    </body>
+
+    <!-- Reference position y_d(t): a mocap body, moved by ppcbed each step; no physics. -->
+    <body name="reference" mocap="true" pos="0 0 0.15">
+      <geom name="reference_marker" type="box" size="0.005 0.16 0.16" rgba="0.9 0.2 0.15 0.45"/>
+    </body>
+  </worldbody>
+
+  <tendon>
+    <!-- Drawn as the spring; stiffness 0, so the joint's own stiffness is the only spring force. -->
+    <spatial name="spring" width="0.015" rgba="0.85 0.7 0.2 1" stiffness="0" damping="0">
+      <site site="spring_anchor"/>
+      <site site="spring_end"/>
+    </spatial>
+  </tendon>
+
+  <actuator>
+    <motor name="motor" joint="slide" gear="1" ctrllimited="true" ctrlrange="-20 20"/>
+  </actuator>
+</mujoco>

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages ppcbed builds and tests with. Idempotent: when every
+# package is already present it prints nothing and touches nothing.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config
+  libmujoco-dev            # MuJoCo 2.2.2, CMake package `mujoco`
+  libqhull-dev             # mujoco::mujoco names /usr/include/libqhull_r; libmujoco-dev omits the dependency
+  libeigen3-dev
+  libyaml-cpp-dev          # scenario files
+  nlohmann-json3-dev       # summary.json
+  libcli11-dev             # command line
+  libgtest-dev             # tests (GoogleTest, gtest_discover_tests)
+  libboost-dev             # Boost.Odeint for the reference ODE engine
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed'; then
+    missing+=("$p")
+  fi
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+if [ "$(id -u)" -ne 0 ]; then
+  echo "install-deps: missing packages: ${missing[*]}" >&2
+  echo "install-deps: run as root (or: sudo apt-get install ${missing[*]})" >&2
+  exit 1
+fi
+echo "install-deps: installing ${missing[*]}" >&2
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq
+apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

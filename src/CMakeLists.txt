@@ -1,0 +1,17 @@
+# ppcbed_core: MuJoCo ownership and error routing, the plant, signals, scenarios, the
+# simulation loop and its outputs. Controllers plug in through controllers/controller.h.
+add_library(ppcbed_core
+  csv_trace.cc
+  mujoco_error.cc
+  mujoco_handles.cc
+  mujoco_plant.cc
+  scenario.cc
+  signals.cc
+  simulation.cc
+  yaml_section.cc
+)
+target_include_directories(ppcbed_core PUBLIC
+  ${CMAKE_CURRENT_SOURCE_DIR}
+  ${PROJECT_SOURCE_DIR}/controllers)
+target_link_libraries(ppcbed_core PUBLIC mujoco::mujoco Eigen3::Eigen yaml-cpp)
+target_compile_options(ppcbed_core PRIVATE ${PPCBED_WARNINGS})

@@ -1,0 +1,112 @@
+#include "commands.h"
+
+#include <CLI/CLI.hpp>
+
+#include <atomic>
+#include <csignal>
+#include <filesystem>
+#include <iostream>
+#include <set>
+
+#include "config_error.h"
+#include "mujoco_error.h"
+#include "registry.h"
+#include "run_outputs.h"
+
+#ifndef PPCBED_SOURCE_DIR
+#define PPCBED_SOURCE_DIR "."
+#endif
+
+namespace ppcbed {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::atomic<bool> stop_requested{false};
+static_assert(std::atomic<bool>::is_always_lock_free, "signal handler needs a lock-free flag");
+
+extern "C" void OnStopSignal(int) { stop_requested.store(true); }
+
+int CommandRun(const std::string& scenario, const std::vector<std::string>& sets, const std::string& out, bool force) {
+  PreparedRun run = PrepareRun(scenario, sets);
+  PrepareOutputFolder(out, force);
+  std::signal(SIGINT, OnStopSignal);
+  std::signal(SIGTERM, OnStopSignal);
+  const RunReport report = ExecuteRun(run, out, &stop_requested);
+  const RunMetrics& m = report.metrics;
+  std::cout << "ppcbed run: " << ToString(m.status) << " (" << run.controller_name << ", t = " << m.end_time << " s of "
+            << run.options.duration << " s, " << m.control_updates << " control updates, " << report.wall_time_s
+            << " s wall)\n";
+  if (!m.reason.empty()) std::cout << "  " << m.reason << "\n";
+  const fs::path dir(out);
+  std::cout << "  " << (dir / "trace.csv").string() << "\n  " << (dir / "summary.json").string() << "\n  "
+            << (dir / "scenario.resolved.yaml").string() << "\n";
+  for (const auto& w : m.warnings) std::cout << "  MuJoCo warning: " << w << "\n";
+  return ExitCodeFor(m.status);
+}
+
+void ListFiles(const fs::path& root, const std::string& extension, const std::string& title) {
+  std::cout << title << " (" << root.string() << "):\n";
+  std::set<std::string> files;
+  std::error_code error;
+  if (fs::is_directory(root)) {
+    for (const auto& entry : fs::recursive_directory_iterator(root, error)) {
+      if (entry.is_regular_file() && entry.path().extension() == extension) {
+        files.insert(fs::relative(entry.path(), root).string());
+      }
+    }
+  }
+  for (const auto& f : files) std::cout << "  " << f << "\n";
+  if (files.empty()) std::cout << "  (none)\n";
+}
+
+int CommandList() {
+  std::cout << "controllers:\n";
+  for (const auto& entry : ControllerRegistry()) std::cout << "  " << entry.name << " — " << entry.summary << "\n";
+  ListFiles(fs::path(PPCBED_SOURCE_DIR) / "models", ".xml", "models");
+  ListFiles(fs::path(PPCBED_SOURCE_DIR) / "scenarios", ".yaml", "scenarios");
+  return 0;
+}
+
+}  // namespace
+
+int RunCli(int argc, char** argv) {
+  InstallMujocoHandlers();
+  CLI::App app{"ppcbed: a MuJoCo testbed for prescribed performance control under input saturation"};
+  app.require_subcommand(1);
+
+  std::string scenario, out;
+  std::vector<std::string> sets;
+  bool force = false;
+  CLI::App* run = app.add_subcommand("run", "run one scenario and write trace.csv, summary.json, scenario.resolved.yaml");
+  run->add_option("scenario", scenario, "scenario YAML file")->required();
+  run->add_option("--out", out, "output folder")->required();
+  run->add_option("--set", sets, "override a scenario key: --set initial.x1=0.3 (repeatable)");
+  run->add_flag("--force", force, "replace a run already in the output folder");
+  app.add_subcommand("list", "list the controllers, models and scenarios ppcbed knows");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    const int code = app.exit(error);
+    return code == 0 ? 0 : 2;
+  }
+  try {
+    if (run->parsed()) return CommandRun(scenario, sets, out, force);
+    return CommandList();
+  } catch (const ConfigError& error) {
+    std::cerr << "ppcbed: " << error.what() << "\n";
+    return 2;
+  } catch (const MujocoError& error) {
+    std::cerr << "ppcbed: " << error.what() << "\n";
+    return 2;
+  } catch (const std::runtime_error& error) {
+    std::cerr << "ppcbed: " << error.what() << "\n";
+    return 2;
+  } catch (const std::exception& error) {
+    std::cerr << "ppcbed: internal error: " << error.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace ppcbed

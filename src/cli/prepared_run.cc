@@ -1,0 +1,96 @@
+#include "prepared_run.h"
+
+#include <cmath>
+
+#include "config_error.h"
+#include "mujoco_error.h"
+#include "registry.h"
+
+namespace ppcbed {
+namespace {
+
+// Number of physics steps in one control period; throws when it is not a whole number.
+int StepsPerControl(double control_period, double timestep, YamlSection& root) {
+  const double ratio = control_period / timestep;
+  const double steps = std::round(ratio);
+  if (steps < 1 || std::abs(ratio - steps) > 1e-9 * steps) {
+    root.Fail("control_period", "must be a whole multiple of the physics timestep " + FormatDouble(timestep) +
+                                    " s (got " + FormatDouble(control_period) + " s, ratio " + FormatDouble(ratio) + ")");
+  }
+  return static_cast<int>(steps);
+}
+
+void ApplyPhysicsOverrides(const Scenario& s, mjModel* m) {
+  if (s.timestep) m->opt.timestep = *s.timestep;
+  if (s.integrator == "Euler") m->opt.integrator = mjINT_EULER;
+  if (s.integrator == "RK4") m->opt.integrator = mjINT_RK4;
+  if (s.integrator == "implicit") m->opt.integrator = mjINT_IMPLICIT;
+}
+
+const char* IntegratorName(int integrator) {
+  switch (integrator) {
+    case mjINT_EULER: return "Euler";
+    case mjINT_RK4: return "RK4";
+    case mjINT_IMPLICIT: return "implicit";
+  }
+  return "?";
+}
+
+}  // namespace
+
+PreparedRun PrepareRun(const std::string& scenario_file, const std::vector<std::string>& overrides) {
+  PreparedRun run;
+  run.scenario_file = scenario_file;
+  ScenarioDocument doc = LoadScenarioDocument(scenario_file, overrides);
+  YamlSection root(doc.root, doc.origin, "");
+  run.scenario = ParseScenario(root);
+  const Scenario& s = run.scenario;
+
+  try {
+    run.model = LoadModelFromFile(s.model);
+  } catch (const MujocoError& error) {
+    root.Fail("model", error.what());
+  }
+  ApplyPhysicsOverrides(s, run.model.get());
+  const double timestep = run.model->opt.timestep;
+  YamlSection physics = root.Section("physics");
+  physics.Double("timestep", timestep);
+  physics.String("integrator", std::string(IntegratorName(run.model->opt.integrator)));
+  const double control_period = s.control_period.value_or(timestep);
+  root.Double("control_period", control_period);
+  const int steps = StepsPerControl(control_period, timestep, root);
+
+  std::unique_ptr<MujocoPlant> plant;
+  try {
+    plant = std::make_unique<MujocoPlant>(run.model.get(), "'" + s.model + "'", s.plant, s.disturbance, s.reference, steps);
+  } catch (const std::invalid_argument& error) {
+    root.Fail("plant", error.what());
+  }
+  if (s.input_limit && *s.input_limit != plant->input_limit()) {
+    root.Fail("plant.input_limit", "states ū = " + FormatDouble(*s.input_limit) + " N but the model's actuator '" +
+                                       s.plant.actuator + "' saturates at " + FormatDouble(plant->input_limit()) +
+                                       " N (its ctrlrange); the model is the source of truth");
+  }
+  root.Section("plant").Double("input_limit", plant->input_limit());
+
+  YamlSection controller = root.Section("controller", true);
+  run.controller = MakeController(controller, plant->order());
+  run.controller_name = run.controller->name();
+  root.RejectUnknownKeys();
+
+  run.options.duration = s.duration;
+  run.options.control_period = control_period;
+  run.options.x0 = Eigen::Vector2d(s.x1, s.x2);
+  run.options.reference = s.reference;
+  run.options.settling_band = s.settling_band;
+  run.options.divergence_limit = s.divergence_limit;
+  run.plant = std::move(plant);
+
+  YAML::Emitter emitter;
+  emitter << YAML::Comment("resolved by ppcbed from " + scenario_file + ": every default filled in")
+          << YAML::Newline << root.Resolved();
+  run.resolved_yaml = std::string(emitter.c_str()) + "\n";
+  return run;
+}
+
+}  // namespace ppcbed

@@ -1,0 +1,31 @@
+// From a scenario file to a ready-to-run closed loop: the model loaded and overridden, the
+// plant bound, the controller built, and the resolved scenario text.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "controller.h"
+#include "mujoco_handles.h"
+#include "mujoco_plant.h"
+#include "scenario.h"
+#include "simulation.h"
+
+namespace ppcbed {
+
+struct PreparedRun {
+  std::string scenario_file;
+  Scenario scenario;
+  ModelPtr model;
+  std::unique_ptr<Plant> plant;
+  std::unique_ptr<Controller> controller;
+  std::string controller_name;
+  SimulationOptions options;
+  std::string resolved_yaml;  // scenario.resolved.yaml
+};
+
+// Throws ConfigError (scenario problems, with file/key/line) or MujocoError (model problems).
+PreparedRun PrepareRun(const std::string& scenario_file, const std::vector<std::string>& overrides);
+
+}  // namespace ppcbed

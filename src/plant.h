@@ -1,0 +1,36 @@
+// The plant seen by the simulation loop: an n-th order strict-feedback system with a
+// saturated scalar input, advanced one control period at a time under a zero-order hold.
+// The MuJoCo model is one implementation; the reference ODE engine is another.
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ppcbed {
+
+class Plant {
+ public:
+  virtual ~Plant() = default;
+
+  // n: the number of states x1..xn.
+  virtual int order() const = 0;
+  // ū [N]: |u| ≤ ū for the applied input.
+  virtual double input_limit() const = 0;
+
+  // Puts the plant at t = 0 in state x0 (size order()).
+  virtual void Reset(const Eigen::VectorXd& x0) = 0;
+  // Applies the commanded input v, held constant, over [t0, t0 + control period].
+  virtual void Advance(double t0, double v) = 0;
+
+  virtual const Eigen::VectorXd& state() const = 0;
+  // The input the plant applied over the last Advance, as the engine reports it.
+  virtual double applied_input() const = 0;
+  // Set when the engine could not continue (e.g. MuJoCo reset a diverging simulation).
+  virtual std::optional<std::string> fault() const = 0;
+  // Warnings the engine raised so far, in order.
+  virtual const std::vector<std::string>& warnings() const = 0;
+};
+
+}  // namespace ppcbed

@@ -1,0 +1,168 @@
+#include "scenario.h"
+
+#include <cmath>
+#include <filesystem>
+
+namespace ppcbed {
+namespace {
+
+void RequirePositive(double x, const std::string& key) {
+  if (!(x > 0) || !std::isfinite(x)) throw ParameterError(key, "must be a positive number (got " + FormatDouble(x) + ")");
+}
+
+void RequireFinite(double x, const std::string& key) {
+  if (!std::isfinite(x)) throw ParameterError(key, "must be finite (got " + FormatDouble(x) + ")");
+}
+
+SignalSpec ParseSignal(YamlSection section, const std::string& default_type) {
+  SignalSpec spec;
+  spec.type = section.String("type", default_type, {"none", "constant", "sinusoid"});
+  if (spec.type == "constant") {
+    spec.value = section.Double("value", 0.0);
+  } else if (spec.type == "sinusoid") {
+    spec.a = section.Double("a");
+    spec.omega = section.Double("omega");
+    spec.phi = section.Double("phi", 0.0);
+    spec.b = section.Double("b", 0.0);
+  }
+  section.RejectUnknownKeys();
+  try {
+    spec.Validate(section.path());
+  } catch (const std::invalid_argument& error) {
+    section.Fail("type", error.what());
+  }
+  return spec;
+}
+
+}  // namespace
+
+void Scenario::Validate() const {
+  if (engine != "mujoco") throw ParameterError("engine", "must be 'mujoco' (got '" + engine + "')");
+  if (model.empty()) throw ParameterError("model", "is required for engine 'mujoco'");
+  RequireFinite(x1, "initial.x1");
+  RequireFinite(x2, "initial.x2");
+  RequirePositive(duration, "duration");
+  if (timestep) RequirePositive(*timestep, "physics.timestep");
+  if (!integrator.empty() && integrator != "Euler" && integrator != "RK4" && integrator != "implicit") {
+    throw ParameterError("physics.integrator", "must be Euler, RK4 or implicit (got '" + integrator + "')");
+  }
+  if (control_period) RequirePositive(*control_period, "control_period");
+  if (control_period && *control_period > duration) {
+    throw ParameterError("control_period", "is longer than the duration (" + FormatDouble(*control_period) + " s > " +
+                                               FormatDouble(duration) + " s)");
+  }
+  if (input_limit) RequirePositive(*input_limit, "plant.input_limit");
+  RequirePositive(settling_band, "outputs.settling_band");
+  RequirePositive(divergence_limit, "outputs.divergence_limit");
+}
+
+ScenarioDocument LoadScenarioDocument(const std::string& path, const std::vector<std::string>& overrides) {
+  ScenarioDocument doc;
+  doc.origin = std::make_shared<YamlOrigin>();
+  doc.origin->file = path;
+  if (!std::filesystem::is_regular_file(path)) {
+    throw ConfigError(path + ": scenario file does not exist or is not a file");
+  }
+  try {
+    doc.root = YAML::LoadFile(path);
+  } catch (const YAML::ParserException& error) {
+    throw ConfigError(path + ":" + std::to_string(error.mark.line + 1) + ":" + std::to_string(error.mark.column + 1) +
+                      ": YAML syntax error: " + error.msg);
+  } catch (const YAML::BadFile&) {
+    throw ConfigError(path + ": cannot read scenario file");
+  }
+  if (!doc.root.IsDefined() || doc.root.IsNull()) doc.root = YAML::Node(YAML::NodeType::Map);
+  for (const auto& assignment : overrides) ApplyOverride(&doc, assignment);
+  return doc;
+}
+
+void ApplyOverride(ScenarioDocument* doc, const std::string& assignment) {
+  const size_t eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw ConfigError("--set " + assignment + ": expected key=value, e.g. --set initial.x1=0.3");
+  }
+  const std::string key = assignment.substr(0, eq);
+  const std::string text = assignment.substr(eq + 1);
+  YAML::Node value;
+  try {
+    value = YAML::Load(text);
+  } catch (const YAML::ParserException& error) {
+    throw ConfigError("--set " + key + ": value '" + text + "' is not valid YAML: " + error.msg);
+  }
+  if (!doc->root.IsMap()) throw ConfigError(doc->origin->file + ": the document must be a mapping of keys");
+  std::vector<std::string> parts;
+  for (size_t start = 0;;) {
+    const size_t dot = key.find('.', start);
+    parts.push_back(key.substr(start, dot - start));
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  // Walk with explicit node handles: yaml-cpp's operator[] on a temporary does not attach.
+  std::vector<YAML::Node> chain = {doc->root};
+  std::string prefix;
+  for (size_t i = 0; i + 1 < parts.size(); ++i) {
+    if (parts[i].empty()) throw ConfigError("--set " + key + ": empty key component");
+    prefix += (i ? "." : "") + parts[i];
+    YAML::Node child = chain.back()[parts[i]];
+    if (!child.IsDefined() || child.IsNull()) {
+      chain.back()[parts[i]] = YAML::Node(YAML::NodeType::Map);
+      child = chain.back()[parts[i]];
+    } else if (!child.IsMap()) {
+      throw ConfigError("--set " + key + ": '" + prefix + "' is a value, not a section");
+    }
+    chain.push_back(child);
+  }
+  if (parts.back().empty()) throw ConfigError("--set " + key + ": empty key component");
+  chain.back()[parts.back()] = value;
+  doc->origin->overridden.insert(key);
+}
+
+Scenario ParseScenario(YamlSection& root) {
+  Scenario s;
+  s.engine = root.String("engine", std::string("mujoco"), {"mujoco"});
+  std::string model = root.String("model");
+  const std::filesystem::path model_path(model);
+  if (model_path.is_relative() && root.origin().overridden.count("model") == 0) {
+    model = (std::filesystem::path(root.origin().file).parent_path() / model_path).lexically_normal().string();
+  }
+  s.model = std::filesystem::absolute(model).lexically_normal().string();
+  root.Resolved()["model"] = s.model;
+
+  YamlSection plant = root.Section("plant");
+  s.plant.joint = plant.String("joint", s.plant.joint);
+  s.plant.actuator = plant.String("actuator", s.plant.actuator);
+  s.plant.reference_body = plant.String("reference_body", s.plant.reference_body);
+  if (plant.Has("input_limit")) s.input_limit = plant.Double("input_limit");
+  plant.RejectUnknownKeys();
+
+  YamlSection initial = root.Section("initial");
+  s.x1 = initial.Double("x1", 0.0);
+  s.x2 = initial.Double("x2", 0.0);
+  initial.RejectUnknownKeys();
+
+  s.duration = root.Double("duration");
+
+  YamlSection physics = root.Section("physics");
+  if (physics.Has("timestep")) s.timestep = physics.Double("timestep");
+  if (physics.Has("integrator")) s.integrator = physics.String("integrator", std::nullopt, {"Euler", "RK4", "implicit"});
+  physics.RejectUnknownKeys();
+
+  if (root.Has("control_period")) s.control_period = root.Double("control_period");
+  s.reference = ParseSignal(root.Section("reference"), "constant");
+  s.disturbance = ParseSignal(root.Section("disturbance"), "none");
+
+  YamlSection outputs = root.Section("outputs");
+  s.settling_band = outputs.Double("settling_band", s.settling_band);
+  s.divergence_limit = outputs.Double("divergence_limit", s.divergence_limit);
+  outputs.RejectUnknownKeys();
+
+  // `controller:` is read by the controller registry; the caller rejects unknown keys.
+  try {
+    s.Validate();
+  } catch (const ParameterError& error) {
+    root.Rethrow(error);
+  }
+  return s;
+}
+
+}  // namespace ppcbed

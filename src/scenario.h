@@ -1,0 +1,58 @@
+// A scenario: everything one closed-loop run needs, as a plain struct. Read from YAML by
+// ParseScenario (file, key and line in every error), checked by Validate(), written back
+// with defaults filled in as scenario.resolved.yaml so the run can be repeated exactly.
+// The `controller:` section is read by the controller registry (controllers/registry.h).
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mujoco_plant.h"
+#include "signals.h"
+#include "yaml_section.h"
+
+namespace ppcbed {
+
+struct Scenario {
+  std::string engine = "mujoco";      // engine: which plant implementation runs
+  std::string model;                  // model: MJCF path (relative paths: from the scenario's folder)
+  MujocoPlantBinding plant;           // plant.joint / plant.actuator / plant.reference_body
+  std::optional<double> input_limit;  // plant.input_limit [N]: if given, must equal the model's ū
+  double x1 = 0.0;                    // initial.x1 [m]
+  double x2 = 0.0;                    // initial.x2 [m/s]
+  double duration = 0.0;              // duration [s]
+  std::optional<double> timestep;     // physics.timestep [s]: overrides the model's
+  std::string integrator;             // physics.integrator: Euler | RK4 | implicit; "" keeps the model's
+  std::optional<double> control_period;  // control_period [s]: default one physics step
+  SignalSpec reference;               // reference: y_d(t) [m]
+  SignalSpec disturbance;             // disturbance: d(t) [N]
+  double settling_band = 0.01;        // outputs.settling_band [m]
+  double divergence_limit = 1e6;      // outputs.divergence_limit: |x_i|, |v| beyond it = diverged
+
+  // Throws ParameterError with the dotted key of the first bad value.
+  void Validate() const;
+};
+
+// A scenario document with the origin of its text, after --set overrides.
+struct ScenarioDocument {
+  YAML::Node root;
+  std::shared_ptr<YamlOrigin> origin;
+};
+
+// Reads `path` (throws ConfigError for a missing file or a YAML syntax error, with line and
+// column), then applies each "key=value" override (dotted key, YAML value).
+ScenarioDocument LoadScenarioDocument(const std::string& path, const std::vector<std::string>& overrides);
+
+// Applies one "dotted.key=value" override to `doc`. Throws ConfigError for bad syntax.
+void ApplyOverride(ScenarioDocument* doc, const std::string& assignment);
+
+// Reads every section but `controller:`, validates, and resolves the model path. `root`
+// records the resolved values; the caller reads `controller:` and then calls
+// root.RejectUnknownKeys(). Throws ConfigError.
+Scenario ParseScenario(YamlSection& root);
+
+}  // namespace ppcbed

@@ -1,0 +1,316 @@
+#include "yaml_section.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+
+namespace ppcbed {
+
+std::string FormatDouble(double x) {
+  if (std::isnan(x)) return "nan";
+  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+  char buffer[32];
+  auto result = std::to_chars(buffer, buffer + sizeof(buffer), x);
+  return std::string(buffer, result.ptr);
+}
+
+std::string YamlOrigin::Where(const std::string& path, const YAML::Mark& mark) const {
+  if (overridden.count(path) > 0) return "--set " + path;
+  if (mark.line < 0) return file;
+  return file + ":" + std::to_string(mark.line + 1);
+}
+
+namespace {
+
+int EditDistance(const std::string& a, const std::string& b) {
+  std::vector<int> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = static_cast<int>(j);
+  for (size_t i = 1; i <= a.size(); ++i) {
+    int diagonal = row[0];
+    row[0] = static_cast<int>(i);
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const int above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string TypeName(const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Map: return "a mapping";
+    case YAML::NodeType::Sequence: return "a sequence";
+    case YAML::NodeType::Null: return "nothing";
+    default: return "'" + node.Scalar() + "'";
+  }
+}
+
+bool ParseDouble(const YAML::Node& node, double* out) {
+  if (!node.IsScalar()) return false;
+  const std::string& text = node.Scalar();
+  if (text == ".inf" || text == "inf") { *out = INFINITY; return true; }
+  if (text == "-.inf" || text == "-inf") { *out = -INFINITY; return true; }
+  const char* begin = text.data();
+  const char* end = begin + text.size();
+  if (begin != end && *begin == '+') ++begin;
+  auto result = std::from_chars(begin, end, *out);
+  return result.ec == std::errc() && result.ptr == end;
+}
+
+}  // namespace
+
+std::string NearestWord(const std::string& word, const std::vector<std::string>& candidates) {
+  std::string best;
+  int best_distance = 1 << 30;
+  for (const auto& c : candidates) {
+    const int d = EditDistance(word, c);
+    if (d < best_distance) {
+      best_distance = d;
+      best = c;
+    }
+  }
+  const int allowed = std::max<int>(2, static_cast<int>(word.size()) / 3);
+  return best_distance <= allowed ? best : "";
+}
+
+YamlSection::YamlSection(YAML::Node node, std::shared_ptr<const YamlOrigin> origin, std::string path)
+    : node_(std::move(node)), origin_(std::move(origin)), path_(std::move(path)),
+      resolved_(YAML::NodeType::Map) {
+  if (node_.IsDefined() && !node_.IsNull() && !node_.IsMap()) {
+    throw ConfigError(origin_->Where(path_, node_.Mark()) + ": " + (path_.empty() ? "document" : path_) +
+                      " must be a mapping of keys, got " + TypeName(node_));
+  }
+}
+
+bool YamlSection::Has(const std::string& key) const {
+  if (!node_.IsMap()) return false;
+  const YAML::Node& map = node_;
+  const YAML::Node value = map[key];
+  return value.IsDefined() && !value.IsNull();
+}
+
+std::optional<YAML::Node> YamlSection::Get(const std::string& key) {
+  known_.insert(key);
+  if (!node_.IsMap()) return std::nullopt;
+  const YAML::Node& map = node_;  // const lookup never inserts the key
+  YAML::Node value = map[key];
+  if (!value.IsDefined() || value.IsNull()) return std::nullopt;
+  return value;
+}
+
+std::string YamlSection::Where(const std::string& key) const {
+  // Locate the key itself (dotted keys descend), so a missing or bad value still points at
+  // its line; fall back to the innermost mapping that exists.
+  YAML::Mark mark = node_.Mark();
+  YAML::Node node = node_;
+  size_t start = 0;
+  while (node.IsMap()) {
+    const size_t dot = key.find('.', start);
+    const std::string part = key.substr(start, dot - start);
+    YAML::Node next;
+    for (const auto& entry : node) {
+      if (entry.first.Scalar() == part) {
+        mark = entry.first.Mark();
+        next = entry.second;
+        break;
+      }
+    }
+    if (!next || dot == std::string::npos) break;
+    node = next;
+    start = dot + 1;
+  }
+  return origin_->Where(FullKey(key), mark);
+}
+
+void YamlSection::Fail(const std::string& key, const std::string& problem) const {
+  throw ConfigError(Where(key) + ": " + FullKey(key) + ": " + problem);
+}
+
+void YamlSection::Rethrow(const ParameterError& error) const { Fail(error.key(), error.problem()); }
+
+double YamlSection::Double(const std::string& key, std::optional<double> fallback) {
+  std::optional<YAML::Node> found = Get(key);
+  const YAML::Node value = found.value_or(YAML::Node());
+  double x = 0.0;
+  if (!found) {
+    if (!fallback) Fail(key, "required number is missing");
+    x = *fallback;
+  } else if (!ParseDouble(value, &x)) {
+    Fail(key, "expected a number, got " + TypeName(value));
+  }
+  resolved_[key] = FormatDouble(x);  // exact text: yaml-cpp's own double output is lossy
+  return x;
+}
+
+int YamlSection::Int(const std::string& key, std::optional<int> fallback) {
+  std::optional<YAML::Node> found = Get(key);
+  const YAML::Node value = found.value_or(YAML::Node());
+  int x = 0;
+  if (!found) {
+    if (!fallback) Fail(key, "required integer is missing");
+    x = *fallback;
+  } else {
+    const std::string& text = value.IsScalar() ? value.Scalar() : std::string();
+    auto result = std::from_chars(text.data(), text.data() + text.size(), x);
+    if (text.empty() || result.ec != std::errc() || result.ptr != text.data() + text.size()) {
+      Fail(key, "expected an integer, got " + TypeName(value));
+    }
+  }
+  resolved_[key] = x;
+  return x;
+}
+
+bool YamlSection::Bool(const std::string& key, std::optional<bool> fallback) {
+  std::optional<YAML::Node> found = Get(key);
+  const YAML::Node value = found.value_or(YAML::Node());
+  bool x = false;
+  if (!found) {
+    if (!fallback) Fail(key, "required true/false is missing");
+    x = *fallback;
+  } else {
+    const std::string text = value.IsScalar() ? value.Scalar() : std::string();
+    if (text == "true" || text == "on" || text == "yes") {
+      x = true;
+    } else if (text == "false" || text == "off" || text == "no") {
+      x = false;
+    } else {
+      Fail(key, "expected true or false, got " + TypeName(value));
+    }
+  }
+  resolved_[key] = x;
+  return x;
+}
+
+std::string YamlSection::String(const std::string& key, std::optional<std::string> fallback,
+                                const std::vector<std::string>& choices) {
+  std::optional<YAML::Node> found = Get(key);
+  const YAML::Node value = found.value_or(YAML::Node());
+  std::string x;
+  if (!found) {
+    if (!fallback) Fail(key, "required value is missing");
+    x = *fallback;
+  } else if (!value.IsScalar()) {
+    Fail(key, "expected a word, got " + TypeName(value));
+  } else {
+    x = value.Scalar();
+  }
+  if (!choices.empty() && std::find(choices.begin(), choices.end(), x) == choices.end()) {
+    std::string list;
+    for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
+    const std::string near = NearestWord(x, choices);
+    Fail(key, "'" + x + "' is not one of " + list + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
+  }
+  resolved_[key] = x;
+  return x;
+}
+
+std::vector<double> YamlSection::Vector(const std::string& key, std::optional<std::vector<double>> fallback) {
+  std::optional<YAML::Node> found = Get(key);
+  const YAML::Node value = found.value_or(YAML::Node());
+  std::vector<double> x;
+  if (!found) {
+    if (!fallback) Fail(key, "required list of numbers is missing");
+    x = *fallback;
+  } else if (value.IsScalar()) {
+    double s = 0;
+    if (!ParseDouble(value, &s)) Fail(key, "expected a number or a list of numbers, got " + TypeName(value));
+    x = {s};
+  } else if (value.IsSequence()) {
+    for (size_t i = 0; i < value.size(); ++i) {
+      double s = 0;
+      if (!ParseDouble(value[i], &s)) {
+        Fail(key, "entry " + std::to_string(i) + " is not a number (" + TypeName(value[i]) + ")");
+      }
+      x.push_back(s);
+    }
+  } else {
+    Fail(key, "expected a list of numbers, got " + TypeName(value));
+  }
+  YAML::Node out(YAML::NodeType::Sequence);
+  for (double s : x) out.push_back(FormatDouble(s));
+  out.SetStyle(YAML::EmitterStyle::Flow);
+  resolved_[key] = out;
+  return x;
+}
+
+std::vector<std::vector<double>> YamlSection::Matrix(const std::string& key, int size,
+                                                     std::optional<std::vector<std::vector<double>>> fallback) {
+  std::optional<YAML::Node> found = Get(key);
+  const YAML::Node value = found.value_or(YAML::Node());
+  std::vector<std::vector<double>> x;
+  double s = 0;
+  if (!found) {
+    if (!fallback) Fail(key, "required matrix is missing");
+    x = *fallback;
+  } else if (value.IsScalar() && ParseDouble(value, &s)) {
+    x.assign(size, std::vector<double>(size, 0.0));
+    for (int i = 0; i < size; ++i) x[i][i] = s;
+  } else if (value.IsSequence()) {
+    for (size_t i = 0; i < value.size(); ++i) {
+      const YAML::Node row = value[i];
+      if (!row.IsSequence()) Fail(key, "row " + std::to_string(i) + " is not a list of numbers");
+      std::vector<double> r;
+      for (size_t j = 0; j < row.size(); ++j) {
+        if (!ParseDouble(row[j], &s)) Fail(key, "entry (" + std::to_string(i) + "," + std::to_string(j) + ") is not a number");
+        r.push_back(s);
+      }
+      x.push_back(r);
+    }
+  } else {
+    Fail(key, "expected a number (times identity) or a list of rows, got " + TypeName(value));
+  }
+  if (static_cast<int>(x.size()) != size) {
+    Fail(key, "expected a " + std::to_string(size) + "x" + std::to_string(size) + " matrix, got " +
+                  std::to_string(x.size()) + " rows");
+  }
+  for (const auto& r : x) {
+    if (static_cast<int>(r.size()) != size) {
+      Fail(key, "expected rows of " + std::to_string(size) + " numbers, got one of " + std::to_string(r.size()));
+    }
+  }
+  YAML::Node out(YAML::NodeType::Sequence);
+  for (const auto& r : x) {
+    YAML::Node row(YAML::NodeType::Sequence);
+    for (double e : r) row.push_back(FormatDouble(e));
+    row.SetStyle(YAML::EmitterStyle::Flow);
+    out.push_back(row);
+  }
+  out.SetStyle(YAML::EmitterStyle::Flow);
+  resolved_[key] = out;
+  return x;
+}
+
+YamlSection YamlSection::Section(const std::string& key, bool required) {
+  std::optional<YAML::Node> found = Get(key);
+  const YAML::Node value = found.value_or(YAML::Node());
+  if (!found && required) Fail(key, "required section is missing");
+  if (found && !value.IsMap()) Fail(key, "expected a mapping of keys, got " + TypeName(value));
+  YamlSection child(found ? value : YAML::Node(YAML::NodeType::Map), origin_, FullKey(key));
+  const YAML::Node& resolved = resolved_;
+  if (resolved[key].IsDefined() && resolved[key].IsMap()) {
+    child.resolved_ = resolved[key];  // reopened section: keep what was read before
+  } else {
+    resolved_[key] = child.resolved_;  // shared handle: the child's reads appear here
+  }
+  return child;
+}
+
+void YamlSection::RejectUnknownKeys() const {
+  if (!node_.IsMap()) return;
+  const std::vector<std::string> known(known_.begin(), known_.end());
+  for (const auto& entry : node_) {
+    const std::string key = entry.first.Scalar();
+    if (known_.count(key) > 0) continue;
+    const std::string near = NearestWord(key, known);
+    const std::string where = origin_->Where(FullKey(key), entry.first.Mark());
+    std::string message = where + ": " + FullKey(key) + ": unknown key";
+    if (!near.empty()) message += " (did you mean '" + FullKey(near) + "'?)";
+    std::string list;
+    for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+    message += "; known keys here: " + list;
+    throw ConfigError(message);
+  }
+}
+
+}  // namespace ppcbed

@@ -1,0 +1,73 @@
+// Typed, line-aware reading of one YAML mapping of a scenario. Every read records the
+// value it resolved (defaults included), so the resolved scenario can be written back, and
+// the key it consumed, so unknown keys are rejected with the nearest known one suggested.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "config_error.h"
+
+namespace ppcbed {
+
+// Where scenario text came from: file name, and the keys overridden by --set.
+struct YamlOrigin {
+  std::string file;
+  std::set<std::string> overridden;  // full dotted paths
+
+  // "<file>:<line>" for a node of the file, or "--set <path>" for an override.
+  std::string Where(const std::string& path, const YAML::Mark& mark) const;
+};
+
+class YamlSection {
+ public:
+  // `path` is the dotted path of this mapping ("" for the document root).
+  YamlSection(YAML::Node node, std::shared_ptr<const YamlOrigin> origin, std::string path);
+
+  bool Has(const std::string& key) const;
+  double Double(const std::string& key, std::optional<double> fallback = std::nullopt);
+  int Int(const std::string& key, std::optional<int> fallback = std::nullopt);
+  bool Bool(const std::string& key, std::optional<bool> fallback = std::nullopt);
+  std::string String(const std::string& key, std::optional<std::string> fallback = std::nullopt,
+                     const std::vector<std::string>& choices = {});
+  // A scalar (read as a 1-vector) or a sequence of numbers.
+  std::vector<double> Vector(const std::string& key, std::optional<std::vector<double>> fallback = std::nullopt);
+  // A sequence of equal-length sequences (rows), or a scalar s meaning s·I of size `size`.
+  std::vector<std::vector<double>> Matrix(const std::string& key, int size,
+                                          std::optional<std::vector<std::vector<double>>> fallback = std::nullopt);
+  // A nested mapping. A missing optional section reads as empty.
+  YamlSection Section(const std::string& key, bool required = false);
+
+  // Throws ConfigError for the first key of this mapping nothing has read.
+  void RejectUnknownKeys() const;
+  // Throws ConfigError "<where>: <path>.<key>: <problem>".
+  [[noreturn]] void Fail(const std::string& key, const std::string& problem) const;
+  // Rethrows a ParameterError raised by Validate()/constructors, located in this section.
+  [[noreturn]] void Rethrow(const ParameterError& error) const;
+
+  // The values read, defaults included, in reading order.
+  YAML::Node Resolved() const { return resolved_; }
+  const std::string& path() const { return path_; }
+  const YamlOrigin& origin() const { return *origin_; }
+  std::string FullKey(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+
+ private:
+  std::optional<YAML::Node> Get(const std::string& key);
+  std::string Where(const std::string& key) const;
+
+  YAML::Node node_;
+  std::shared_ptr<const YamlOrigin> origin_;
+  std::string path_;
+  std::set<std::string> known_;
+  YAML::Node resolved_;
+};
+
+// Closest of `candidates` to `word` by edit distance, or "" if none is close.
+std::string NearestWord(const std::string& word, const std::vector<std::string>& candidates);
+
+}  // namespace ppcbed
