@@ -1,1 +1,30 @@
 include(GoogleTest)
+
+# One test executable per source folder, mirroring the layout.
+function(ppcbed_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE ppcbed_cli GTest::gtest_main nlohmann_json::nlohmann_json)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    PPCBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    PPCBED_EXECUTABLE="$<TARGET_FILE:ppcbed>")
+  target_compile_options(${name} PRIVATE ${PPCBED_WARNINGS})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30)
+endfunction()
+
+ppcbed_test(core_tests
+  src/mujoco_error_test.cc
+  src/mujoco_plant_test.cc
+  src/signals_test.cc
+  src/simulation_test.cc
+  src/yaml_section_test.cc
+  src/scenario_test.cc
+)
+ppcbed_test(controllers_tests
+  controllers/saturated_pid_test.cc
+)
+ppcbed_test(cli_tests
+  cli/prepared_run_test.cc
+  cli/ppcbed_cli_test.cc
+)
+add_dependencies(cli_tests ppcbed)

@@ -1,0 +1,78 @@
+// Smoke tests of the built executable, as a user runs it.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "test_support.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using ppcbed::testing::SourcePath;
+
+struct Result {
+  int code;
+  std::string output;
+};
+
+Result Ppcbed(const std::string& args) {
+  const std::string command = std::string(PPCBED_EXECUTABLE) + " " + args + " 2>&1";
+  Result r{0, ""};
+  FILE* pipe = popen(command.c_str(), "r");
+  char buffer[4096];
+  size_t n;
+  while ((n = fread(buffer, 1, sizeof(buffer), pipe)) > 0) r.output.append(buffer, n);
+  const int status = pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+fs::path Out(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("ppcbed_cli_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  return dir;
+}
+
+TEST(PpcbedCliTest, RunWritesTheThreeFilesAndAParsableSummary) {
+  const fs::path out = Out("run");
+  const Result r = Ppcbed("run " + SourcePath("scenarios/msd_pd.yaml") + " --out " + out.string() + " --set duration=1");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("summary.json"), std::string::npos);
+  ASSERT_TRUE(fs::exists(out / "trace.csv"));
+  ASSERT_TRUE(fs::exists(out / "scenario.resolved.yaml"));
+  std::ifstream in(out / "summary.json");
+  const nlohmann::json summary = nlohmann::json::parse(in);
+  EXPECT_EQ(summary["status"], "ok");
+  EXPECT_EQ(summary["control_updates"], 1000);
+  EXPECT_EQ(summary["peak_abs_u"], 20.0);
+  for (const char* key : {"max_e_over_P", "settling_time", "final_abs_e", "iae", "saturated_fraction", "wall_time_s"}) {
+    EXPECT_TRUE(summary.contains(key)) << key;
+  }
+  std::ifstream trace(out / "trace.csv");
+  std::string header;
+  std::getline(trace, header);
+  EXPECT_EQ(header.rfind("t,x1,x2,yd,e,v,u", 0), 0u) << header;
+}
+
+TEST(PpcbedCliTest, BadInputExitsWithCode2AndNamesTheKeyAndLine) {
+  const Result r = Ppcbed("run " + SourcePath("scenarios/msd_pd.yaml") + " --out " + Out("bad").string() +
+                       " --set controller.kdd=1");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("--set controller.kdd: controller.kdd: unknown key (did you mean 'controller.kd'?)"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(Ppcbed("frobnicate").code, 2);
+}
+
+TEST(PpcbedCliTest, ListNamesControllersModelsAndScenarios) {
+  const Result r = Ppcbed("list");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("pid"), std::string::npos);
+  EXPECT_NE(r.output.find("msd.xml"), std::string::npos);
+  EXPECT_NE(r.output.find("msd_pd.yaml"), std::string::npos);
+}
+
+}  // namespace

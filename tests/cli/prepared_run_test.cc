@@ -1,0 +1,100 @@
+#include "prepared_run.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "config_error.h"
+#include "run_outputs.h"
+#include "test_support.h"
+
+namespace ppcbed {
+namespace {
+
+using testing::SourcePath;
+namespace fs = std::filesystem;
+
+std::string Slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path TempDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("ppcbed_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  return dir;
+}
+
+std::string PrepareError(const std::vector<std::string>& sets) {
+  try {
+    PrepareRun(SourcePath("scenarios/msd_pd.yaml"), sets);
+  } catch (const ConfigError& error) {
+    return error.what();
+  }
+  return "";
+}
+
+TEST(PreparedRunTest, SameScenarioTwiceGivesByteIdenticalTraces) {
+  std::string traces[2];
+  for (int i = 0; i < 2; ++i) {
+    PreparedRun run = PrepareRun(SourcePath("scenarios/msd_pd.yaml"), {"duration=2"});
+    const fs::path dir = TempDir("determinism" + std::to_string(i));
+    PrepareOutputFolder(dir.string(), false);
+    ExecuteRun(run, dir.string());
+    traces[i] = Slurp(dir / "trace.csv");
+  }
+  EXPECT_GT(traces[0].size(), 10000u);
+  EXPECT_EQ(traces[0], traces[1]);
+}
+
+TEST(PreparedRunTest, ResolvedScenarioReproducesTheRun) {
+  PreparedRun run = PrepareRun(SourcePath("scenarios/msd_pd.yaml"), {"duration=1", "initial.x1=0.1"});
+  const fs::path a = TempDir("resolved_a"), b = TempDir("resolved_b");
+  PrepareOutputFolder(a.string(), false);
+  ExecuteRun(run, a.string());
+  PreparedRun again = PrepareRun((a / "scenario.resolved.yaml").string(), {});
+  PrepareOutputFolder(b.string(), false);
+  ExecuteRun(again, b.string());
+  EXPECT_EQ(Slurp(a / "trace.csv"), Slurp(b / "trace.csv"));
+  EXPECT_EQ(Slurp(a / "scenario.resolved.yaml").substr(Slurp(a / "scenario.resolved.yaml").find('\n')),
+            Slurp(b / "scenario.resolved.yaml").substr(Slurp(b / "scenario.resolved.yaml").find('\n')));
+}
+
+TEST(PreparedRunTest, ControlPeriodMustBeAWholeNumberOfSteps) {
+  EXPECT_NE(PrepareError({"control_period=0.0015"}).find("control_period: must be a whole multiple of the physics timestep"),
+            std::string::npos);
+  PreparedRun run = PrepareRun(SourcePath("scenarios/msd_pd.yaml"), {"control_period=0.005", "physics.timestep=0.0005"});
+  EXPECT_EQ(run.options.control_period, 0.005);
+}
+
+TEST(PreparedRunTest, ScenarioUMaxMustAgreeWithTheModel) {
+  const std::string error = PrepareError({"plant.input_limit=25"});
+  EXPECT_NE(error.find("plant.input_limit"), std::string::npos) << error;
+  EXPECT_NE(error.find("20"), std::string::npos) << error;
+  EXPECT_EQ(PrepareError({"plant.input_limit=20"}), "");
+}
+
+TEST(PreparedRunTest, ModelAndBindingErrorsAreNamed) {
+  EXPECT_NE(PrepareError({"model=/nonexistent.xml"}).find("/nonexistent.xml"), std::string::npos);
+  EXPECT_NE(PrepareError({"plant.joint=hinge"}).find("no joint named 'hinge'"), std::string::npos);
+  EXPECT_NE(PrepareError({"controller.kp=-3"}).find("controller.kp: must be a positive gain"), std::string::npos);
+  EXPECT_NE(PrepareError({"controller.name=pdd"}).find("did you mean 'pid'"), std::string::npos);
+  EXPECT_NE(PrepareError({"controller.kpp=3"}).find("did you mean 'controller.kp'"), std::string::npos);
+}
+
+TEST(PreparedRunTest, OutputFolderHoldingARunIsRefusedWithoutForce) {
+  const fs::path dir = TempDir("refuse");
+  PreparedRun run = PrepareRun(SourcePath("scenarios/msd_pd.yaml"), {"duration=0.1"});
+  PrepareOutputFolder(dir.string(), false);
+  ExecuteRun(run, dir.string());
+  EXPECT_THROW(PrepareOutputFolder(dir.string(), false), std::runtime_error);
+  EXPECT_NO_THROW(PrepareOutputFolder(dir.string(), true));
+  EXPECT_FALSE(fs::exists(dir / "summary.json"));
+}
+
+}  // namespace
+}  // namespace ppcbed

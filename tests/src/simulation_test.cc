@@ -1,0 +1,165 @@
+// The loop's mechanics on an exactly solvable plant and scripted controllers.
+#include "simulation.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace ppcbed {
+namespace {
+
+// ẋ1 = x2, ẋ2 = Sat(v), advanced exactly under the zero-order hold.
+class DoubleIntegrator final : public Plant {
+ public:
+  explicit DoubleIntegrator(double period) : period_(period) {}
+  int order() const override { return 2; }
+  double input_limit() const override { return 2.0; }
+  void Reset(const Eigen::VectorXd& x0) override { x_ = x0; }
+  void Advance(double /*t0*/, double v) override {
+    u_ = std::clamp(v, -2.0, 2.0);
+    x_[0] += x_[1] * period_ + 0.5 * u_ * period_ * period_;
+    x_[1] += u_ * period_;
+    ++advances;
+  }
+  const Eigen::VectorXd& state() const override { return x_; }
+  double applied_input() const override { return u_; }
+  std::optional<std::string> fault() const override { return std::nullopt; }
+  const std::vector<std::string>& warnings() const override { return warnings_; }
+  int advances = 0;
+
+ private:
+  double period_;
+  Eigen::VectorXd x_ = Eigen::VectorXd::Zero(2);
+  double u_ = 0;
+  std::vector<std::string> warnings_;
+};
+
+// v = gain·(y_d − x1) − damping·x2; internal clock ṡ = 1; signals: s and P = s_max − s.
+class ScriptedController final : public Controller {
+ public:
+  double gain = 1.0, damping = 2.0, funnel_width = INFINITY;
+  double nan_at = INFINITY;
+  std::string name() const override { return "scripted"; }
+  std::vector<std::string> state_names() const override { return {"clock"}; }
+  std::vector<std::string> signal_names() const override { return {"clock", "P"}; }
+  int funnel_signal() const override { return 1; }
+  Eigen::VectorXd InitialState(const ControlContext&) const override { return Eigen::VectorXd::Zero(1); }
+  void Evaluate(const ControlContext& c, const Eigen::VectorXd& s, ControlOutput* out) const override {
+    const double e = c.x[0] - c.reference.value[0];
+    out->v = c.t >= nan_at ? NAN : -gain * e - damping * c.x[1];
+    out->state_dot[0] = 1.0;
+    out->signals[0] = s[0];
+    out->signals[1] = funnel_width;
+    out->funnel_violated = std::abs(e) >= funnel_width;
+  }
+};
+
+class RecordingSink final : public TraceSink {
+ public:
+  void Begin(const std::vector<std::string>& c) override { columns = c; }
+  void Row(const std::vector<double>& v) override { rows.push_back(v); }
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> rows;
+};
+
+SimulationOptions Options(double duration, double period) {
+  SimulationOptions o;
+  o.duration = duration;
+  o.control_period = period;
+  o.x0 = Eigen::Vector2d(1.0, 0.0);
+  o.reference.type = "constant";
+  o.reference.value = 0.0;
+  o.settling_band = 0.05;
+  return o;
+}
+
+TEST(SimulationTest, OneRowPerControlUpdateWithTheLoopsColumns) {
+  DoubleIntegrator plant(0.01);
+  ScriptedController controller;
+  RecordingSink sink;
+  const RunMetrics m = Simulate(plant, controller, Options(1.0, 0.01), &sink);
+  EXPECT_EQ(m.status, RunStatus::kOk);
+  EXPECT_EQ(sink.columns, (std::vector<std::string>{"t", "x1", "x2", "yd", "e", "v", "u", "clock", "P"}));
+  ASSERT_EQ(sink.rows.size(), 100u);
+  EXPECT_EQ(plant.advances, 100);
+  EXPECT_EQ(m.control_updates, 100);
+  EXPECT_EQ(m.end_time, 1.0);
+  for (size_t k = 0; k < sink.rows.size(); ++k) {
+    EXPECT_EQ(sink.rows[k][0], k * 0.01) << "t_k = k·T, not accumulated";
+    // Forward Euler of ṡ = 1 from 0 is exact: s_k = k·T.
+    EXPECT_NEAR(sink.rows[k][7], k * 0.01, 1e-12);
+  }
+}
+
+TEST(SimulationTest, MetricsAgreeWithTheTrace) {
+  DoubleIntegrator plant(0.01);
+  ScriptedController controller;
+  controller.gain = 4.0;
+  controller.damping = 4.0;
+  RecordingSink sink;
+  const RunMetrics m = Simulate(plant, controller, Options(10.0, 0.01), &sink);
+  double iae = 0, peak_u = 0, peak_v = 0, last_out = -1;
+  int saturated = 0;
+  for (const auto& r : sink.rows) {
+    iae += std::abs(r[4]) * 0.01;
+    peak_u = std::max(peak_u, std::abs(r[6]));
+    peak_v = std::max(peak_v, std::abs(r[5]));
+    if (std::abs(r[5]) > 2.0) ++saturated;
+    if (std::abs(r[4]) > 0.05) last_out = r[0];
+  }
+  EXPECT_DOUBLE_EQ(m.iae, iae);
+  EXPECT_EQ(m.peak_abs_u, 2.0);
+  EXPECT_EQ(m.peak_abs_v, peak_v);
+  EXPECT_EQ(m.peak_abs_v, 4.0) << "the first command is −gain·e(0) = −4";
+  EXPECT_DOUBLE_EQ(m.saturated_fraction, saturated / 1000.0);
+  EXPECT_GT(saturated, 0);
+  ASSERT_TRUE(m.settling_time.has_value());
+  EXPECT_DOUBLE_EQ(*m.settling_time, last_out + 0.01);
+  EXPECT_LT(m.final_abs_e, 0.05);
+  EXPECT_TRUE(m.has_funnel);
+  EXPECT_EQ(m.max_e_over_P, 0.0) << "P = ∞ contributes nothing";
+}
+
+TEST(SimulationTest, FunnelViolationEndsTheRunAtThatUpdate) {
+  DoubleIntegrator plant(0.01);
+  ScriptedController controller;
+  controller.gain = -1.0;  // drives the error away
+  controller.damping = 0.0;
+  controller.funnel_width = 1.5;
+  RecordingSink sink;
+  const RunMetrics m = Simulate(plant, controller, Options(10.0, 0.01), &sink);
+  EXPECT_EQ(m.status, RunStatus::kViolated);
+  ASSERT_TRUE(m.failure_time.has_value());
+  EXPECT_EQ(m.failure_signal, "e");
+  EXPECT_GE(std::abs(m.failure_value), 1.5);
+  EXPECT_EQ(sink.rows.size(), static_cast<size_t>(m.control_updates));
+  EXPECT_NEAR(*m.failure_time, sink.rows.back()[0] + 0.01, 1e-12) << "every row before it is kept";
+  EXPECT_LT(m.max_e_over_P, 1.0);
+  EXPECT_FALSE(m.settling_time.has_value());
+}
+
+TEST(SimulationTest, NonFiniteCommandIsDivergence) {
+  DoubleIntegrator plant(0.01);
+  ScriptedController controller;
+  controller.nan_at = 0.5;
+  RecordingSink sink;
+  const RunMetrics m = Simulate(plant, controller, Options(10.0, 0.01), &sink);
+  EXPECT_EQ(m.status, RunStatus::kDiverged);
+  EXPECT_EQ(m.failure_signal, "v");
+  EXPECT_NEAR(*m.failure_time, 0.5, 1e-12);
+  EXPECT_EQ(sink.rows.size(), 50u);
+}
+
+TEST(SimulationTest, StopRequestEndsAsInterrupted) {
+  DoubleIntegrator plant(0.01);
+  ScriptedController controller;
+  std::atomic<bool> stop{true};
+  SimulationOptions options = Options(10.0, 0.01);
+  options.stop = &stop;
+  const RunMetrics m = Simulate(plant, controller, options, nullptr);
+  EXPECT_EQ(m.status, RunStatus::kInterrupted);
+  EXPECT_EQ(m.control_updates, 0);
+}
+
+}  // namespace
+}  // namespace ppcbed
