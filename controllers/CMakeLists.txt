@@ -2,6 +2,8 @@
 add_library(ppcbed_controllers
   registry.cc
   classic/saturated_pid.cc
+  ppc/first_virtual_control.cc
+  ppc/ppc_backstepping.cc
 )
 target_include_directories(ppcbed_controllers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ppcbed_controllers PUBLIC ppcbed_core)

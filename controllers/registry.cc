@@ -1,6 +1,7 @@
 #include "registry.h"
 
 #include "classic/saturated_pid.h"
+#include "ppc/ppc_backstepping.h"
 
 namespace ppcbed {
 namespace {
@@ -13,11 +14,59 @@ std::unique_ptr<Controller> MakePid(YamlSection& p, int order) {
   return std::make_unique<SaturatedPid>(params, order);
 }
 
+Eigen::MatrixXd ToMatrix(const std::vector<std::vector<double>>& rows) {
+  Eigen::MatrixXd m(static_cast<Eigen::Index>(rows.size()), rows.empty() ? 0 : static_cast<Eigen::Index>(rows[0].size()));
+  for (size_t i = 0; i < rows.size(); ++i) {
+    for (size_t j = 0; j < rows[i].size(); ++j) m(i, j) = rows[i][j];
+  }
+  return m;
+}
+
+// Keys shared by sappc and gppc (controllers/ppc/ppc_backstepping.h lists them with units).
+ppc::PpcParams ReadPpcCommon(YamlSection& p, int order, ppc::DecayLaw decay) {
+  ppc::PpcParams params;
+  params.decay = decay;
+  params.c = p.Vector("c");
+  params.phi1 = ToMatrix(p.Rows("phi1"));
+  const int r = static_cast<int>(params.phi1.rows());
+  if (order >= 2) params.phi2 = ToMatrix(p.Rows("phi2"));
+  params.gamma = ToMatrix(p.Matrix("gamma", r));
+  params.psi_inf = p.Double("psi_inf");
+  params.theta_max = p.Double("theta_max");
+  const std::vector<double> theta0 = p.Vector("theta_hat0", std::vector<double>(r, 0.0));
+  params.theta_hat0 = Eigen::Map<const Eigen::VectorXd>(theta0.data(), static_cast<Eigen::Index>(theta0.size()));
+  params.saturation = p.Bool("saturation", order >= 2);
+  if (params.saturation) params.lambda = p.Double("lambda");
+  params.nonlinear_damping = p.Bool("nonlinear_damping", false);
+  params.psi_form = p.String("psi_form", std::string("rate"), {"rate", "literal"}) == "rate" ? ppc::PsiForm::kRate
+                                                                                              : ppc::PsiForm::kLiteral;
+  return params;
+}
+
+std::unique_ptr<Controller> MakeSappc(YamlSection& p, int order) {
+  ppc::PpcParams params = ReadPpcCommon(p, order, ppc::DecayLaw::kAdaptive);
+  params.rho1 = p.Double("rho1");
+  if (params.saturation) params.rho2 = p.Double("rho2");
+  params.eps0 = p.Double("eps0", 0.0);
+  params.delta_ddot = p.String("delta_ddot", std::string("model"), {"model", "neglect"}) == "model"
+                          ? ppc::DeltaDdot::kModel
+                          : ppc::DeltaDdot::kNeglect;
+  return std::make_unique<ppc::PpcBackstepping>(params, order);
+}
+
+std::unique_ptr<Controller> MakeGppc(YamlSection& p, int order) {
+  ppc::PpcParams params = ReadPpcCommon(p, order, ppc::DecayLaw::kFixed);
+  params.delta = p.Double("delta");
+  return std::make_unique<ppc::PpcBackstepping>(params, order);
+}
+
 }  // namespace
 
 const std::vector<ControllerEntry>& ControllerRegistry() {
   static const std::vector<ControllerEntry> registry = {
       {"pid", "saturated PID tracking y_d with conditional-integration anti-windup (kp, kd, ki)", MakePid},
+      {"sappc", "self-adjusting prescribed performance control, decay rate by law (16)/(11) (the paper's)", MakeSappc},
+      {"gppc", "global prescribed performance control with a constant decay rate delta ([zhao2021] baseline)", MakeGppc},
   };
   return registry;
 }

@@ -234,41 +234,9 @@ std::vector<double> YamlSection::Vector(const std::string& key, std::optional<st
   return x;
 }
 
-std::vector<std::vector<double>> YamlSection::Matrix(const std::string& key, int size,
-                                                     std::optional<std::vector<std::vector<double>>> fallback) {
-  std::optional<YAML::Node> found = Get(key);
-  const YAML::Node value = found.value_or(YAML::Node());
-  std::vector<std::vector<double>> x;
-  double s = 0;
-  if (!found) {
-    if (!fallback) Fail(key, "required matrix is missing");
-    x = *fallback;
-  } else if (value.IsScalar() && ParseDouble(value, &s)) {
-    x.assign(size, std::vector<double>(size, 0.0));
-    for (int i = 0; i < size; ++i) x[i][i] = s;
-  } else if (value.IsSequence()) {
-    for (size_t i = 0; i < value.size(); ++i) {
-      const YAML::Node row = value[i];
-      if (!row.IsSequence()) Fail(key, "row " + std::to_string(i) + " is not a list of numbers");
-      std::vector<double> r;
-      for (size_t j = 0; j < row.size(); ++j) {
-        if (!ParseDouble(row[j], &s)) Fail(key, "entry (" + std::to_string(i) + "," + std::to_string(j) + ") is not a number");
-        r.push_back(s);
-      }
-      x.push_back(r);
-    }
-  } else {
-    Fail(key, "expected a number (times identity) or a list of rows, got " + TypeName(value));
-  }
-  if (static_cast<int>(x.size()) != size) {
-    Fail(key, "expected a " + std::to_string(size) + "x" + std::to_string(size) + " matrix, got " +
-                  std::to_string(x.size()) + " rows");
-  }
-  for (const auto& r : x) {
-    if (static_cast<int>(r.size()) != size) {
-      Fail(key, "expected rows of " + std::to_string(size) + " numbers, got one of " + std::to_string(r.size()));
-    }
-  }
+namespace {
+
+YAML::Node RowsNode(const std::vector<std::vector<double>>& x) {
   YAML::Node out(YAML::NodeType::Sequence);
   for (const auto& r : x) {
     YAML::Node row(YAML::NodeType::Sequence);
@@ -277,7 +245,61 @@ std::vector<std::vector<double>> YamlSection::Matrix(const std::string& key, int
     out.push_back(row);
   }
   out.SetStyle(YAML::EmitterStyle::Flow);
-  resolved_[key] = out;
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::vector<double>> YamlSection::Rows(const std::string& key,
+                                                   std::optional<std::vector<std::vector<double>>> fallback) {
+  std::optional<YAML::Node> found = Get(key);
+  const YAML::Node value = found.value_or(YAML::Node());
+  std::vector<std::vector<double>> x;
+  if (!found) {
+    if (!fallback) Fail(key, "required list of rows is missing");
+    x = *fallback;
+  } else if (value.IsSequence()) {
+    for (size_t i = 0; i < value.size(); ++i) {
+      const YAML::Node row = value[i];
+      if (!row.IsSequence()) Fail(key, "row " + std::to_string(i) + " is not a list of numbers");
+      std::vector<double> r;
+      double e = 0;
+      for (size_t j = 0; j < row.size(); ++j) {
+        if (!ParseDouble(row[j], &e)) {
+          Fail(key, "entry (" + std::to_string(i) + "," + std::to_string(j) + ") is not a number");
+        }
+        r.push_back(e);
+      }
+      if (!x.empty() && r.size() != x.front().size()) Fail(key, "rows have different lengths");
+      x.push_back(r);
+    }
+  } else {
+    Fail(key, "expected a list of rows, e.g. [[1, 0], [0, 1]], got " + TypeName(value));
+  }
+  resolved_[key] = RowsNode(x);
+  return x;
+}
+
+std::vector<std::vector<double>> YamlSection::Matrix(const std::string& key, int size,
+                                                     std::optional<std::vector<std::vector<double>>> fallback) {
+  std::vector<std::vector<double>> x;
+  double s = 0;
+  const YAML::Node& map = node_;
+  if (Has(key) && map[key].IsScalar()) {
+    known_.insert(key);
+    if (!ParseDouble(map[key], &s)) {
+      Fail(key, "expected a number (times identity) or a list of rows, got " + TypeName(map[key]));
+    }
+    x.assign(size, std::vector<double>(size, 0.0));
+    for (int i = 0; i < size; ++i) x[i][i] = s;
+    resolved_[key] = RowsNode(x);
+  } else {
+    x = Rows(key, std::move(fallback));
+  }
+  if (static_cast<int>(x.size()) != size || (size > 0 && static_cast<int>(x.front().size()) != size)) {
+    Fail(key, "expected a " + std::to_string(size) + "x" + std::to_string(size) + " matrix, got " +
+                  std::to_string(x.size()) + "x" + std::to_string(x.empty() ? 0 : x.front().size()));
+  }
   return x;
 }
 

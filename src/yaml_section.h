@@ -40,6 +40,9 @@ class YamlSection {
   // A sequence of equal-length sequences (rows), or a scalar s meaning s·I of size `size`.
   std::vector<std::vector<double>> Matrix(const std::string& key, int size,
                                           std::optional<std::vector<std::vector<double>>> fallback = std::nullopt);
+  // A list of equal-length rows of numbers, any shape (e.g. a regressor matrix).
+  std::vector<std::vector<double>> Rows(const std::string& key,
+                                        std::optional<std::vector<std::vector<double>>> fallback = std::nullopt);
   // A nested mapping. A missing optional section reads as empty.
   YamlSection Section(const std::string& key, bool required = false);
 

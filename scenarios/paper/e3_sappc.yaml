@@ -1,0 +1,24 @@
+# E3 (paper Fig. 3): the MSD from x1(0) = +0.6 m, e(0) = 1.2 m, proposed controller.
+# Parameters from paper Section V; eps0 is not given for E3 and is 0 as in E1/E2.
+engine: mujoco
+model: ../../models/msd.xml
+initial: {x1: 0.6, x2: 0.0}            # m, m/s
+duration: 5.0                          # s
+control_period: 0.001                  # s (the paper does not state one)
+reference: {type: sinusoid, a: -0.4, omega: 6.283185307179586, phi: 0.0, b: -0.2}     # y_d = −0.4 cos 2πt − 0.2 m
+disturbance: {type: sinusoid, a: 1.0, omega: 12.566370614359172, phi: -1.5707963267948966}  # d = sin 4πt N
+controller:
+  name: sappc
+  c: [20, 25]                          # c1, c2 [1/s]
+  gamma: 1                             # Γ = I2
+  psi_inf: 0.01                        # m
+  lambda: 20                           # 1/s
+  theta_max: 10                        # bound on ‖θ‖, θ = [−k/m, −c/m]
+  theta_hat0: [0, 0]
+  phi1: [[0, 0], [0, 0]]               # φ1 = 0
+  phi2: [[1, 0], [0, 1]]               # φ2 = [x1, x2]
+  rho1: 25
+  rho2: 10
+  eps0: 0
+outputs:
+  settling_band: 0.01                  # m = Ψ∞
