@@ -5,6 +5,7 @@ add_library(ppcbed_core
   mujoco_error.cc
   mujoco_handles.cc
   mujoco_plant.cc
+  ode_plant.cc
   scenario.cc
   signals.cc
   simulation.cc
@@ -13,5 +14,6 @@ add_library(ppcbed_core
 target_include_directories(ppcbed_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}
   ${PROJECT_SOURCE_DIR}/controllers)
-target_link_libraries(ppcbed_core PUBLIC mujoco::mujoco Eigen3::Eigen yaml-cpp)
+find_package(Boost 1.74 REQUIRED)
+target_link_libraries(ppcbed_core PUBLIC mujoco::mujoco Eigen3::Eigen yaml-cpp PRIVATE Boost::headers)
 target_compile_options(ppcbed_core PRIVATE ${PPCBED_WARNINGS})

@@ -22,6 +22,10 @@ ppcbed_test(core_tests
 )
 ppcbed_test(controllers_tests
   controllers/saturated_pid_test.cc
+  controllers/funnel_math_test.cc
+  controllers/first_virtual_control_test.cc
+  controllers/ppc_backstepping_test.cc
+  controllers/theorem1_test.cc
 )
 ppcbed_test(cli_tests
   cli/prepared_run_test.cc

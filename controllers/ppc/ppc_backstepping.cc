@@ -149,7 +149,11 @@ Eigen::VectorXd PpcBackstepping::Project(const Eigen::VectorXd& theta, const Eig
 
 void PpcBackstepping::ProjectState(Eigen::VectorXd* s) const {
   const double norm = s->head(r_).norm();
-  if (norm > params_.theta_max) s->head(r_) *= params_.theta_max / norm;
+  if (norm > params_.theta_max) {
+    s->head(r_) *= params_.theta_max / norm;
+    // Rounding can leave the scaled norm an ulp above θM; shrink until it is not.
+    while (s->head(r_).norm() > params_.theta_max) s->head(r_) *= std::nextafter(1.0, 0.0);
+  }
   if (delta_index_ >= 0) (*s)[delta_index_] = std::max(0.0, (*s)[delta_index_]);
   if (psi_index_ >= 0) (*s)[psi_index_] = std::clamp((*s)[psi_index_], params_.psi_inf, 1.0);
 }

@@ -1,0 +1,203 @@
+#include "ppc/ppc_backstepping.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/LU>
+#include <random>
+
+#include "config_error.h"
+#include "simulation.h"
+
+namespace ppcbed::ppc {
+namespace {
+
+// The paper's MSD setting (E3/E4), Table I unless a test changes it.
+PpcParams MsdParams(DecayLaw decay) {
+  PpcParams p;
+  p.decay = decay;
+  p.c = {20, 25};
+  p.gamma = Eigen::Matrix2d::Identity();
+  p.psi_inf = 0.01;
+  p.theta_max = 10;
+  p.theta_hat0 = Eigen::Vector2d::Zero();
+  p.phi1 = Eigen::Matrix2d::Zero();
+  p.phi2 = Eigen::Matrix2d::Identity();
+  p.saturation = false;
+  p.lambda = 20;
+  p.rho1 = 25;
+  p.rho2 = 10;
+  p.delta = 3;
+  return p;
+}
+
+std::string ConstructorError(const PpcParams& p, int order = 2) {
+  try {
+    PpcBackstepping controller(p, order);
+  } catch (const ParameterError& error) {
+    return error.key() + ": " + error.problem();
+  }
+  return "";
+}
+
+TEST(PpcBacksteppingTest, ConstructorRejectsAndQuotesBadParameters) {
+  PpcParams p = MsdParams(DecayLaw::kAdaptive);
+  EXPECT_EQ(ConstructorError(p), "");
+  auto with = [&](auto change) {
+    PpcParams q = p;
+    change(q);
+    return ConstructorError(q);
+  };
+  EXPECT_EQ(with([](PpcParams& q) { q.psi_inf = 1.5; }), "psi_inf: must lie in (0, 1) (got 1.5)");
+  EXPECT_EQ(with([](PpcParams& q) { q.psi_inf = 0; }), "psi_inf: must lie in (0, 1) (got 0)");
+  EXPECT_EQ(with([](PpcParams& q) { q.c = {20, -1}; }), "c: c2 must be positive (got -1)");
+  EXPECT_EQ(with([](PpcParams& q) { q.c = {20}; }).rfind("c: needs 2 gains", 0), 0u);
+  EXPECT_EQ(with([](PpcParams& q) { q.gamma << 1, 0, 0, -2; }), "gamma: must be positive definite (smallest eigenvalue -2)");
+  EXPECT_EQ(with([](PpcParams& q) { q.gamma << 1, 0.5, 0, 1; }), "gamma: must be symmetric");
+  EXPECT_EQ(with([](PpcParams& q) { q.theta_hat0 = Eigen::Vector2d(8, 8); }).rfind("theta_hat0: has norm 11.3", 0), 0u);
+  EXPECT_EQ(with([](PpcParams& q) { q.theta_max = -2; }), "theta_max: must be a positive number (got -2)");
+  EXPECT_EQ(with([](PpcParams& q) { q.rho1 = 0; }), "rho1: must be a positive number (got 0)");
+  EXPECT_EQ(with([](PpcParams& q) { q.eps0 = -1; }), "eps0: must be >= 0 (got -1)");
+  EXPECT_EQ(with([](PpcParams& q) { q.phi1(0, 1) = 1; }).rfind("phi1: may depend on x1 only", 0), 0u);
+  EXPECT_EQ(with([](PpcParams& q) { q.saturation = true; q.lambda = 0; }), "lambda: must be a positive number in 1/s (got 0)");
+  EXPECT_EQ(with([](PpcParams& q) { q.saturation = true; q.rho2 = -3; }), "rho2: must be a positive number (got -3)");
+  PpcParams g = MsdParams(DecayLaw::kFixed);
+  g.delta = 0;
+  EXPECT_EQ(ConstructorError(g), "delta: must be a positive number in 1/s (got 0)");
+  PpcParams first = MsdParams(DecayLaw::kAdaptive);
+  first.c = {5};
+  first.phi1 = Eigen::MatrixXd::Ones(2, 1);
+  first.saturation = true;
+  EXPECT_EQ(ConstructorError(first, 1).rfind("saturation: Table II needs n >= 2", 0), 0u);
+}
+
+TEST(PpcBacksteppingTest, ProjectionIsIdentityInsideAndTangentOnTheBoundary) {
+  const PpcBackstepping controller(MsdParams(DecayLaw::kAdaptive), 2);
+  const Eigen::Vector2d inside(3, 4), on(6, 8), outward(1, 1), inward(-1, -1);
+  EXPECT_EQ(controller.Project(inside, outward), outward);
+  EXPECT_EQ(controller.Project(on, inward), inward);
+  const Eigen::VectorXd projected = controller.Project(on, outward);
+  EXPECT_NEAR(on.dot(projected), 0.0, 1e-12) << "no outward component on ‖θ̂‖ = θM";
+}
+
+TEST(PpcBacksteppingTest, ParameterEstimateStaysInTheBallWhenDrivenToTheBound) {
+  PpcParams p = MsdParams(DecayLaw::kAdaptive);
+  p.gamma << 50, 10, 10, 20;  // non-diagonal Γ: the projection is not a plain radial clip
+  const PpcBackstepping controller(p, 2);
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0, 1);
+  Eigen::VectorXd s = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(controller.state_names().size()));
+  double max_norm = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const Eigen::Vector2d tau(5 + noise(rng), 3 + noise(rng));  // keeps pushing outward
+    s.head(2) += 1e-3 * controller.Project(s.head(2), p.gamma * tau);
+    controller.ProjectState(&s);
+    max_norm = std::max(max_norm, s.head(2).norm());
+  }
+  EXPECT_LE(max_norm, 10.0);
+  EXPECT_GT(max_norm, 10.0 - 1e-9) << "the trajectory reached the bound";
+}
+
+// Along the exact flow of the unsaturated, undisturbed MSD (θ known to the test only),
+// Table I gives V̇ = −c1 z1² − c2 z2² while the projection is inactive, V = ½z1² + ½z2² +
+// ½θ̃ᵀΓ⁻¹θ̃. The derivative is a central difference along the flow, so this checks the whole
+// n = 2 law (every partial, β̈ included) at once. With φ1 = 0 the δ̈ model is exact.
+class LyapunovIdentityTest : public ::testing::TestWithParam<std::tuple<DecayLaw, PsiForm, bool>> {};
+
+TEST_P(LyapunovIdentityTest, VDotEqualsMinusSumOfCkZkSquared) {
+  const auto [decay, form, damping] = GetParam();
+  PpcParams p = MsdParams(decay);
+  p.psi_form = form;
+  p.nonlinear_damping = damping;
+  p.gamma << 2, 0.5, 0.5, 1;
+  const PpcBackstepping controller(p, 2);
+  const Eigen::Vector2d theta(-8, -2);
+  SignalSpec ref_spec;
+  ref_spec.type = "sinusoid";
+  ref_spec.a = -0.4;
+  ref_spec.omega = 2 * M_PI;
+  ref_spec.b = -0.2;
+  const Signal reference(ref_spec);
+  const auto names = controller.signal_names();
+  const auto index = [&](const std::string& n) { return std::find(names.begin(), names.end(), n) - names.begin(); };
+  const int z1i = index("z1"), z2i = index("z2");
+  const Eigen::Matrix2d gamma_inv = p.gamma.inverse();
+
+  ControlOutput out;
+  out.state_dot.resize(static_cast<Eigen::Index>(controller.state_names().size()));
+  out.signals.resize(static_cast<Eigen::Index>(names.size()));
+  auto evaluate = [&](double t, const Eigen::Vector2d& x, const Eigen::VectorXd& s) {
+    ControlContext c;
+    c.t = t;
+    c.x = x;
+    c.reference = reference.Sample(t);
+    c.input_limit = 1e12;  // unsaturated
+    out.funnel_violated = false;
+    controller.Evaluate(c, s, &out);
+    return out;
+  };
+  auto lyapunov = [&](const ControlOutput& o, const Eigen::VectorXd& s) {
+    const Eigen::Vector2d tilde = theta - s.head(2);
+    return 0.5 * o.signals[z1i] * o.signals[z1i] + 0.5 * o.signals[z2i] * o.signals[z2i] +
+           0.5 * tilde.dot(gamma_inv * tilde);
+  };
+
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1, 1);
+  int checked = 0;
+  for (int attempt = 0; attempt < 2000 && checked < 50; ++attempt) {
+    const double t = 0.05 + 1.5 * (u(rng) + 1);
+    Eigen::VectorXd s = Eigen::VectorXd::Zero(out.state_dot.size());
+    s.head(2) = Eigen::Vector2d(4 * u(rng), 4 * u(rng));
+    int k = 2;
+    if (decay == DecayLaw::kAdaptive) {
+      s[k++] = 1.0 + 2 * (u(rng) + 1);  // δ
+      s[k++] = 30 + 20 * u(rng);        // μ0
+    }
+    if (form == PsiForm::kRate && decay == DecayLaw::kAdaptive) s[k++] = 0.05 + 0.4 * (u(rng) + 1);  // Ψ
+    const double yd = reference.Value(t);
+    ControlOutput probe = evaluate(t, Eigen::Vector2d(yd, 0), s);
+    const double P = probe.signals[0];
+    const Eigen::Vector2d x(yd + 0.8 * P * u(rng), 2 * u(rng));
+    const ControlOutput o = evaluate(t, x, s);
+    if (o.funnel_violated || std::abs(o.signals[index("zeta")]) > 0.9) continue;
+    if (decay == DecayLaw::kAdaptive) {
+      // Stay clear of the δ law's switches, where the flow is not differentiable.
+      const double ratio = std::abs(x[0] - yd) / o.signals[index("p")];
+      if (ratio > 0.9 || o.signals[index("p")] < 2 * p.psi_inf) continue;
+    }
+    const double z1 = o.signals[z1i], z2 = o.signals[z2i];
+    const double v = o.v;
+    const Eigen::VectorXd s_dot = o.state_dot;
+    const Eigen::Vector2d x_dot(x[1], v + theta.dot(x));  // φ2 = [x1, x2]
+    const double h = 1e-7;
+    const ControlOutput plus = evaluate(t + h, x + h * x_dot, s + h * s_dot);
+    const double v_plus = lyapunov(plus, s + h * s_dot);
+    const ControlOutput minus = evaluate(t - h, x - h * x_dot, s - h * s_dot);
+    const double v_minus = lyapunov(minus, s - h * s_dot);
+    const double v_dot = (v_plus - v_minus) / (2 * h);
+    const double expected = -p.c[0] * z1 * z1 - p.c[1] * z2 * z2;
+    const double tolerance = 1e-5 * std::max(1.0, std::abs(v) * std::abs(z2) + std::abs(expected));
+    if (damping) {
+      EXPECT_LT(v_dot, expected + tolerance) << "nonlinear damping only adds negative terms";
+    } else {
+      EXPECT_NEAR(v_dot, expected, tolerance) << "t=" << t << " x=" << x.transpose() << " s=" << s.transpose();
+    }
+    ++checked;
+  }
+  EXPECT_EQ(checked, 50);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    TableI, LyapunovIdentityTest,
+    ::testing::Values(std::make_tuple(DecayLaw::kFixed, PsiForm::kLiteral, false),
+                      std::make_tuple(DecayLaw::kAdaptive, PsiForm::kRate, false),
+                      std::make_tuple(DecayLaw::kAdaptive, PsiForm::kLiteral, false),
+                      std::make_tuple(DecayLaw::kAdaptive, PsiForm::kRate, true)),
+    [](const auto& test_info) {
+      return std::string(std::get<0>(test_info.param) == DecayLaw::kFixed ? "Gppc" : "Sappc") +
+             (std::get<1>(test_info.param) == PsiForm::kRate ? "Rate" : "Literal") +
+             (std::get<2>(test_info.param) ? "Damped" : "");
+    });
+
+}  // namespace
+}  // namespace ppcbed::ppc
