@@ -30,5 +30,6 @@ ppcbed_test(controllers_tests
 ppcbed_test(cli_tests
   cli/prepared_run_test.cc
   cli/ppcbed_cli_test.cc
+  cli/paper_msd_test.cc
 )
 add_dependencies(cli_tests ppcbed)
