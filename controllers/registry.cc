@@ -36,7 +36,9 @@ ppc::PpcParams ReadPpcCommon(YamlSection& p, int order, ppc::DecayLaw decay) {
   const std::vector<double> theta0 = p.Vector("theta_hat0", std::vector<double>(r, 0.0));
   params.theta_hat0 = Eigen::Map<const Eigen::VectorXd>(theta0.data(), static_cast<Eigen::Index>(theta0.size()));
   params.saturation = p.Bool("saturation", order >= 2);
-  if (params.saturation) params.lambda = p.Double("lambda");
+  // λ and ϱ2 act only with saturation; still accepted without it, so one scenario file can
+  // toggle `saturation` (e.g. --set controller.saturation=false).
+  if (params.saturation || p.Has("lambda")) params.lambda = p.Double("lambda");
   params.nonlinear_damping = p.Bool("nonlinear_damping", false);
   params.psi_form = p.String("psi_form", std::string("rate"), {"rate", "literal"}) == "rate" ? ppc::PsiForm::kRate
                                                                                               : ppc::PsiForm::kLiteral;
@@ -46,7 +48,7 @@ ppc::PpcParams ReadPpcCommon(YamlSection& p, int order, ppc::DecayLaw decay) {
 std::unique_ptr<Controller> MakeSappc(YamlSection& p, int order) {
   ppc::PpcParams params = ReadPpcCommon(p, order, ppc::DecayLaw::kAdaptive);
   params.rho1 = p.Double("rho1");
-  if (params.saturation) params.rho2 = p.Double("rho2");
+  if (params.saturation || p.Has("rho2")) params.rho2 = p.Double("rho2");
   params.eps0 = p.Double("eps0", 0.0);
   params.delta_ddot = p.String("delta_ddot", std::string("model"), {"model", "neglect"}) == "model"
                           ? ppc::DeltaDdot::kModel

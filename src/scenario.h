@@ -31,7 +31,7 @@ struct Scenario {
   SignalSpec reference;               // reference: y_d(t) [m]
   SignalSpec disturbance;             // disturbance: d(t) [N]
   double settling_band = 0.01;        // outputs.settling_band [m]
-  double divergence_limit = 1e6;      // outputs.divergence_limit: |x_i|, |v| beyond it = diverged
+  double divergence_limit = 1e6;      // outputs.divergence_limit: |x_i| beyond it = diverged
 
   // Throws ParameterError with the dotted key of the first bad value.
   void Validate() const;

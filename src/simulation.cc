@@ -130,8 +130,10 @@ RunMetrics Simulate(Plant& plant, const Controller& controller, const Simulation
       EndRun(&m, RunStatus::kViolated, t, "e", e, "|e| reached the performance function P");
       break;
     }
-    if (!std::isfinite(out.v) || std::abs(out.v) > options.divergence_limit) {
-      EndRun(&m, RunStatus::kDiverged, t, "v", out.v, "commanded input is not finite or too large");
+    // A huge but finite command is the law's own output (the actuator saturates it); only a
+    // non-finite one ends the run.
+    if (!std::isfinite(out.v)) {
+      EndRun(&m, RunStatus::kDiverged, t, "v", out.v, "commanded input is not finite");
       break;
     }
     if (FindBad(out.signals, signal_names, INFINITY, &bad_name, &bad_value) && !std::isinf(bad_value)) {

@@ -30,7 +30,7 @@ struct SimulationOptions {
   Eigen::VectorXd x0;            // initial plant state
   SignalSpec reference;
   double settling_band = 0.01;   // |e| band for the settling time, m
-  double divergence_limit = 1e6; // |x_i|, |v| above this end the run as diverged
+  double divergence_limit = 1e6; // |x_i| above this ends the run as diverged
   const std::atomic<bool>* stop = nullptr;  // set asynchronously (signal) to end as interrupted
 };
 

@@ -69,30 +69,49 @@ TEST_P(PaperMsdTest, Theorems2And3HoldOnTheMujocoModel) {
 
 INSTANTIATE_TEST_SUITE_P(E3E4, PaperMsdTest, ::testing::Values("e3_sappc", "e3_gppc", "e4_sappc", "e4_gppc"));
 
-// Measured, not assumed (docs/derivation.md §6): with Table II's nonlinear damping the
-// gains grow like β⁴ and the discrete loop blows up, at 1 ms and at 0.1 ms control periods.
-TEST(PaperMsdVariantsTest, NonlinearDampingDivergesAtPracticalControlRates) {
-  for (const char* scenario : {"e3_sappc", "e4_sappc", "e3_gppc"}) {
+// Measured, not assumed (docs/derivation.md, "Options"): with Table II's nonlinear damping
+// the gains grow like β⁴ and the sampled loop blows up, at 1 ms and at 0.1 ms control periods:
+// the command reaches 1e200 and more, then the funnel is left or v overflows.
+TEST(PaperMsdVariantsTest, NonlinearDampingFailsAtPracticalControlRates) {
+  for (const char* scenario : {"e3_sappc", "e4_sappc", "e3_gppc", "e4_gppc"}) {
     for (const char* period : {"0.001", "0.0001"}) {
       const Outcome o = RunScenario(scenario, {"controller.nonlinear_damping=true", std::string("physics.timestep=") + period,
                                                std::string("control_period=") + period});
-      EXPECT_EQ(o.metrics.status, RunStatus::kDiverged) << scenario << " at " << period << " s";
-      EXPECT_EQ(o.metrics.failure_signal, "v");
+      EXPECT_NE(o.metrics.status, RunStatus::kOk) << scenario << " at " << period << " s";
+      EXPECT_GT(o.metrics.peak_abs_v, 1e100) << scenario << " at " << period << " s";
       EXPECT_LT(*o.metrics.failure_time, 1.0);
     }
   }
 }
 
-// The literal reading of (5), Ψ = (1 − Ψ∞)exp(−δ(t)·t) + Ψ∞, makes Ψ̇ carry δ̇·t: on E3
-// (e(0) = 1.2 m, saturating) the command blows up near t = 0.63 s; from E4's zero initial
-// error it works.
-TEST(PaperMsdVariantsTest, LiteralPsiFormFailsOnE3AndWorksOnE4) {
-  const Outcome e3 = RunScenario("e3_sappc", {"controller.psi_form=literal"});
-  EXPECT_EQ(e3.metrics.status, RunStatus::kDiverged);
-  EXPECT_NEAR(*e3.metrics.failure_time, 0.63, 0.05);
+// The literal reading of (5), Ψ = (1 − Ψ∞)exp(−δ(t)·t) + Ψ∞, makes Ψ̇ carry δ̇·t. On E3 it
+// survives, but with |e|/P up to 0.988 (0.415 with the rate form), a command peak of 3e6 N
+// (400 N) and settling 0.32 s later; on E4 both forms work.
+TEST(PaperMsdVariantsTest, LiteralPsiFormNearlyLeavesTheFunnelOnE3) {
+  const Outcome rate = RunScenario("e3_sappc", {"controller.psi_form=rate"});
+  const Outcome literal = RunScenario("e3_sappc", {"controller.psi_form=literal"});
+  ASSERT_EQ(rate.metrics.status, RunStatus::kOk);
+  ASSERT_EQ(literal.metrics.status, RunStatus::kOk);
+  EXPECT_LT(rate.metrics.max_e_over_P, 0.5);
+  EXPECT_GT(literal.metrics.max_e_over_P, 0.95);
+  EXPECT_GT(literal.metrics.peak_abs_v, 1e6);
+  EXPECT_LT(rate.metrics.peak_abs_v, 1e3);
+  EXPECT_GT(*literal.metrics.settling_time, *rate.metrics.settling_time + 0.2);
   const Outcome e4 = RunScenario("e4_sappc", {"controller.psi_form=literal"});
   EXPECT_EQ(e4.metrics.status, RunStatus::kOk);
-  EXPECT_LT(e4.metrics.max_e_over_P, 1.0);
+  EXPECT_LT(e4.metrics.max_e_over_P, 0.2);
+}
+
+// Table I (no compensator ξ, law (11)) on the saturated MSD: from E3's large initial error
+// both controllers leave the funnel (sappc at 0.67 s); from E4 they do not.
+TEST(PaperMsdVariantsTest, WithoutSaturationHandlingE3LeavesTheFunnel) {
+  for (const char* scenario : {"e3_sappc", "e3_gppc"}) {
+    const Outcome o = RunScenario(scenario, {"controller.saturation=false"});
+    EXPECT_EQ(o.metrics.status, RunStatus::kViolated) << scenario;
+  }
+  for (const char* scenario : {"e4_sappc", "e4_gppc"}) {
+    EXPECT_EQ(RunScenario(scenario, {"controller.saturation=false"}).metrics.status, RunStatus::kOk) << scenario;
+  }
 }
 
 }  // namespace
