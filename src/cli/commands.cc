@@ -12,6 +12,7 @@
 #include "mujoco_error.h"
 #include "registry.h"
 #include "run_outputs.h"
+#include "run_table.h"
 
 #ifndef PPCBED_SOURCE_DIR
 #define PPCBED_SOURCE_DIR "."
@@ -84,6 +85,9 @@ int RunCli(int argc, char** argv) {
   run->add_option("--set", sets, "override a scenario key: --set initial.x1=0.3 (repeatable)");
   run->add_flag("--force", force, "replace a run already in the output folder");
   app.add_subcommand("list", "list the controllers, models and scenarios ppcbed knows");
+  std::vector<std::string> table_dirs;
+  CLI::App* table = app.add_subcommand("table", "print a markdown table comparing finished runs");
+  table->add_option("runs", table_dirs, "run folders (each with a summary.json)")->required();
 
   try {
     app.parse(argc, argv);
@@ -93,6 +97,10 @@ int RunCli(int argc, char** argv) {
   }
   try {
     if (run->parsed()) return CommandRun(scenario, sets, out, force);
+    if (table->parsed()) {
+      std::cout << RunTable(table_dirs);
+      return 0;
+    }
     return CommandList();
   } catch (const ConfigError& error) {
     std::cerr << "ppcbed: " << error.what() << "\n";

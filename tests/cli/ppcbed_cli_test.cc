@@ -67,10 +67,21 @@ TEST(PpcbedCliTest, BadInputExitsWithCode2AndNamesTheKeyAndLine) {
   EXPECT_EQ(Ppcbed("frobnicate").code, 2);
 }
 
+TEST(PpcbedCliTest, TableComparesFinishedRuns) {
+  const fs::path out = Out("table");
+  ASSERT_EQ(Ppcbed("run " + SourcePath("scenarios/paper/e3_sappc.yaml") + " --out " + out.string() + " --set duration=2").code, 0);
+  const Result r = Ppcbed("table " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("| " + out.filename().string() + " | sappc | ok |"), std::string::npos) << r.output;
+  const Result missing = Ppcbed("table /nonexistent/run");
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_NE(missing.output.find("no summary.json in '/nonexistent/run'"), std::string::npos) << missing.output;
+}
+
 TEST(PpcbedCliTest, ListNamesControllersModelsAndScenarios) {
   const Result r = Ppcbed("list");
   ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_NE(r.output.find("pid"), std::string::npos);
+  for (const char* name : {"pid", "sappc", "gppc"}) EXPECT_NE(r.output.find(name), std::string::npos) << name;
   EXPECT_NE(r.output.find("msd.xml"), std::string::npos);
   EXPECT_NE(r.output.find("msd_pd.yaml"), std::string::npos);
 }
