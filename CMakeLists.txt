@@ -21,6 +21,7 @@ set(PPCBED_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
 add_subdirectory(src)
 add_subdirectory(controllers)
 add_subdirectory(src/cli)
+add_subdirectory(bench)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -1,0 +1,9 @@
+# Benchmarks: ratios measured in one run, never timed assertions in tests.
+add_executable(controller_bench controller_bench.cc)
+target_link_libraries(controller_bench PRIVATE ppcbed_cli)
+target_compile_definitions(controller_bench PRIVATE PPCBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_options(controller_bench PRIVATE ${PPCBED_WARNINGS})
+if(BUILD_TESTING)
+  # Runs the benchmark program once with few iterations: it must work, its times are not judged.
+  add_test(NAME controller_bench_runs COMMAND controller_bench 200)
+endif()

@@ -1,0 +1,71 @@
+// Cost of one controller update next to the cost of one mj_step of the same model,
+// measured in one run (ratios, not absolute times, are what carry between machines).
+//   build/bench/controller_bench [iterations]
+// Each figure is the best of 7 trials of `iterations` calls (default 200000).
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <string>
+
+#include "mujoco_error.h"
+#include "prepared_run.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double BestNanosecondsPerCall(long iterations, const std::function<void()>& call) {
+  double best = 1e300;
+  for (int trial = 0; trial < 7; ++trial) {
+    const auto start = Clock::now();
+    for (long i = 0; i < iterations; ++i) call();
+    const double ns = std::chrono::duration<double, std::nano>(Clock::now() - start).count() / iterations;
+    best = std::min(best, ns);
+  }
+  return best;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const long iterations = argc > 1 ? std::atol(argv[1]) : 200000;
+  ppcbed::MujocoWarningRecorder recorder;
+  const std::string root = PPCBED_SOURCE_DIR;
+
+  // Bare mj_step of models/msd.xml (RK4, 1 ms), as MuJoCo's testspeed sample steps it.
+  ppcbed::PreparedRun run = ppcbed::PrepareRun(root + "/scenarios/paper/e3_sappc.yaml", {});
+  ppcbed::DataPtr data = ppcbed::MakeData(run.model.get());
+  data->qpos[0] = 0.6;
+  const double step_ns = BestNanosecondsPerCall(iterations, [&] {
+    data->ctrl[0] = 5.0;
+    mj_step(run.model.get(), data.get());
+    if (data->time > 10) mj_resetData(run.model.get(), data.get());
+  });
+
+  std::printf("%-34s %12s %14s\n", "operation", "ns/call", "ratio to step");
+  std::printf("%-34s %12.1f %14.3f\n", "mj_step (msd.xml, RK4)", step_ns, 1.0);
+  for (const char* scenario : {"e3_sappc", "e3_gppc", "../msd_pd"}) {
+    ppcbed::PreparedRun r = ppcbed::PrepareRun(root + "/scenarios/paper/" + scenario + ".yaml", {});
+    ppcbed::ControlContext context;
+    context.x = Eigen::Vector2d(0.3, -0.1);
+    context.reference.value = {-0.5, 0.2, 1.0, -3.0};
+    context.input_limit = 20;
+    context.t = 0.4;
+    Eigen::VectorXd state = r.controller->InitialState(context);
+    if (state.size() > 2) state[2] = 3.0;  // δ > 0 (sappc)
+    ppcbed::ControlOutput out;
+    out.state_dot = Eigen::VectorXd::Zero(state.size());
+    out.signals = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(r.controller->signal_names().size()));
+    double sink = 0;
+    const double ns = BestNanosecondsPerCall(iterations, [&] {
+      context.t += 1e-9;
+      r.controller->Evaluate(context, state, &out);
+      sink += out.v;
+    });
+    const std::string label = r.controller->name() + " Evaluate (n = 2)";
+    std::printf("%-34s %12.1f %14.3f\n", label.c_str(), ns, ns / step_ns);
+    if (sink == 42.0) std::puts("");  // keep the calls observable
+  }
+  return 0;
+}
