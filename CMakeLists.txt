@@ -18,12 +18,13 @@ find_package(CLI11 REQUIRED)
 
 set(PPCBED_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
 
+include(CTest)
+
 add_subdirectory(src)
 add_subdirectory(controllers)
 add_subdirectory(src/cli)
 add_subdirectory(bench)
 
-include(CTest)
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
