@@ -44,6 +44,7 @@ TEST_P(PaperMsdTest, Theorems2And3HoldOnTheMujocoModel) {
   const Outcome o = RunScenario(GetParam());
   const RunMetrics& m = o.metrics;
   ASSERT_EQ(m.status, RunStatus::kOk) << m.reason;
+  EXPECT_TRUE(m.warnings.empty()) << m.warnings.front();
   EXPECT_LT(m.max_e_over_P, 1.0) << "the PF is never violated";
   EXPECT_LT(m.final_abs_e, 0.01) << "|e| inside Ψ∞ at the end";
   const RowSink& t = o.trace;
