@@ -34,11 +34,64 @@ SignalSpec ParseSignal(YamlSection section, const std::string& default_type) {
   return spec;
 }
 
+Eigen::MatrixXd ToMatrix(const std::vector<std::vector<double>>& rows) {
+  Eigen::MatrixXd m(static_cast<Eigen::Index>(rows.size()), rows.empty() ? 0 : static_cast<Eigen::Index>(rows[0].size()));
+  for (size_t i = 0; i < rows.size(); ++i) {
+    for (size_t j = 0; j < rows[i].size(); ++j) m(i, j) = rows[i][j];
+  }
+  return m;
+}
+
+OdeScenario ParseOde(YamlSection section) {
+  OdeScenario ode;
+  ode.theta = section.Vector("theta");
+  ode.phi1 = section.Rows("phi1");
+  if (section.Has("phi2")) ode.phi2 = section.Rows("phi2");
+  ode.input_limit = section.Double("input_limit", INFINITY);
+  ode.abs_tol = section.Double("abs_tol", ode.abs_tol);
+  ode.rel_tol = section.Double("rel_tol", ode.rel_tol);
+  ode.continuous = section.Bool("continuous", false);
+  section.RejectUnknownKeys();
+  const size_t r = ode.theta.size(), n = static_cast<size_t>(ode.order());
+  auto check = [&](const std::vector<std::vector<double>>& phi, const char* key) {
+    if (phi.size() != r || phi.front().size() != n) {
+      section.Fail(key, "must have one row per parameter (" + std::to_string(r) + ") and one column per state (" +
+                            std::to_string(n) + ")");
+    }
+  };
+  check(ode.phi1, "phi1");
+  if (!ode.phi2.empty()) check(ode.phi2, "phi2");
+  for (const auto& row : ode.phi1) {
+    if (n == 2 && row[1] != 0.0) section.Fail("phi1", "may depend on x1 only (strict-feedback form): its x2 column must be 0");
+  }
+  if (!(ode.input_limit > 0)) section.Fail("input_limit", "must be > 0 or .inf (got " + FormatDouble(ode.input_limit) + ")");
+  if (!(ode.abs_tol > 0)) section.Fail("abs_tol", "must be > 0 (got " + FormatDouble(ode.abs_tol) + ")");
+  if (!(ode.rel_tol > 0)) section.Fail("rel_tol", "must be > 0 (got " + FormatDouble(ode.rel_tol) + ")");
+  return ode;
+}
+
 }  // namespace
 
+OdePlantSpec OdeScenario::Spec(const SignalSpec& disturbance, double control_period) const {
+  OdePlantSpec spec;
+  spec.theta = Eigen::Map<const Eigen::VectorXd>(theta.data(), static_cast<Eigen::Index>(theta.size()));
+  spec.phi.push_back(ToMatrix(phi1));
+  if (!phi2.empty()) spec.phi.push_back(ToMatrix(phi2));
+  spec.input_limit = input_limit;
+  spec.disturbance = disturbance;
+  spec.control_period = control_period;
+  spec.abs_tol = abs_tol;
+  spec.rel_tol = rel_tol;
+  return spec;
+}
+
 void Scenario::Validate() const {
-  if (engine != "mujoco") throw ParameterError("engine", "must be 'mujoco' (got '" + engine + "')");
-  if (model.empty()) throw ParameterError("model", "is required for engine 'mujoco'");
+  if (engine != "mujoco" && engine != "ode") throw ParameterError("engine", "must be mujoco or ode (got '" + engine + "')");
+  if (engine == "mujoco" && model.empty()) throw ParameterError("model", "is required for engine 'mujoco'");
+  if (engine == "ode" && !ode) throw ParameterError("ode", "section is required for engine 'ode'");
+  if (engine == "ode" && ode->order() == 1 && x2 != 0.0) {
+    throw ParameterError("initial.x2", "the ode plant has order 1 (no phi2), so x2 does not exist");
+  }
   RequireFinite(x1, "initial.x1");
   RequireFinite(x2, "initial.x2");
   RequirePositive(duration, "duration");
@@ -119,14 +172,17 @@ void ApplyOverride(ScenarioDocument* doc, const std::string& assignment) {
 
 Scenario ParseScenario(YamlSection& root) {
   Scenario s;
-  s.engine = root.String("engine", std::string("mujoco"), {"mujoco"});
-  std::string model = root.String("model");
-  const std::filesystem::path model_path(model);
-  if (model_path.is_relative() && root.origin().overridden.count("model") == 0) {
-    model = (std::filesystem::path(root.origin().file).parent_path() / model_path).lexically_normal().string();
+  s.engine = root.String("engine", std::string("mujoco"), {"mujoco", "ode"});
+  if (root.Has("model") || s.engine == "mujoco") {
+    std::string model = root.String("model");
+    const std::filesystem::path model_path(model);
+    if (model_path.is_relative() && root.origin().overridden.count("model") == 0) {
+      model = (std::filesystem::path(root.origin().file).parent_path() / model_path).lexically_normal().string();
+    }
+    s.model = std::filesystem::absolute(model).lexically_normal().string();
+    root.Resolved()["model"] = s.model;
   }
-  s.model = std::filesystem::absolute(model).lexically_normal().string();
-  root.Resolved()["model"] = s.model;
+  if (root.Has("ode") || s.engine == "ode") s.ode = ParseOde(root.Section("ode", true));
 
   YamlSection plant = root.Section("plant");
   s.plant.joint = plant.String("joint", s.plant.joint);
@@ -142,6 +198,7 @@ Scenario ParseScenario(YamlSection& root) {
 
   s.duration = root.Double("duration");
 
+  s.physics_given = root.Has("physics");
   YamlSection physics = root.Section("physics");
   if (physics.Has("timestep")) s.timestep = physics.Double("timestep");
   if (physics.Has("integrator")) s.integrator = physics.String("integrator", std::nullopt, {"Euler", "RK4", "implicit"});

@@ -12,14 +12,28 @@
 #include <vector>
 
 #include "mujoco_plant.h"
+#include "ode_plant.h"
 #include "signals.h"
 #include "yaml_section.h"
 
 namespace ppcbed {
 
+// The `ode:` section: the plant as the paper writes it, for the reference engine.
+struct OdeScenario {
+  std::vector<double> theta;                  // ode.theta: true parameters (unknown to the controller)
+  std::vector<std::vector<double>> phi1, phi2;  // ode.phi1, ode.phi2: rows of Φ_i (no phi2: n = 1)
+  double input_limit = INFINITY;              // ode.input_limit [N]: ū; .inf = no saturation
+  double abs_tol = 1e-10, rel_tol = 1e-10;    // ode.abs_tol, ode.rel_tol: Dormand–Prince tolerances
+  bool continuous = false;                    // ode.continuous: control inside the integrator, no hold
+
+  int order() const { return phi2.empty() ? 1 : 2; }
+  OdePlantSpec Spec(const SignalSpec& disturbance, double control_period) const;
+};
+
 struct Scenario {
-  std::string engine = "mujoco";      // engine: which plant implementation runs
+  std::string engine = "mujoco";      // engine: mujoco | ode
   std::string model;                  // model: MJCF path (relative paths: from the scenario's folder)
+  std::optional<OdeScenario> ode;     // ode: required for engine ode, optional otherwise
   MujocoPlantBinding plant;           // plant.joint / plant.actuator / plant.reference_body
   std::optional<double> input_limit;  // plant.input_limit [N]: if given, must equal the model's ū
   double x1 = 0.0;                    // initial.x1 [m]
@@ -27,7 +41,8 @@ struct Scenario {
   double duration = 0.0;              // duration [s]
   std::optional<double> timestep;     // physics.timestep [s]: overrides the model's
   std::string integrator;             // physics.integrator: Euler | RK4 | implicit; "" keeps the model's
-  std::optional<double> control_period;  // control_period [s]: default one physics step
+  bool physics_given = false;         // the scenario has a physics: section
+  std::optional<double> control_period;  // control_period [s]: default one physics step (ode: 1 ms)
   SignalSpec reference;               // reference: y_d(t) [m]
   SignalSpec disturbance;             // disturbance: d(t) [N]
   double settling_band = 0.01;        // outputs.settling_band [m]

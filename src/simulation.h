@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "controller.h"
+#include "ode_plant.h"
 #include "plant.h"
 #include "run_metrics.h"
 #include "signals.h"
@@ -50,5 +51,13 @@ std::vector<std::string> TraceColumns(int order, const Controller& controller);
 // inconsistent options (sizes, periods).
 RunMetrics Simulate(Plant& plant, const Controller& controller, const SimulationOptions& options,
                     TraceSink* trace);
+
+// The continuous-time closed loop the paper analyses: plant and controller state integrated
+// together by controlled Dormand–Prince 5(4) (tolerances abs_tol, rel_tol), v evaluated at
+// every stage, no hold. Rows are written at t_k = k·T (T = control period, here only the output
+// period). A trial stage outside the funnel is retried with a smaller step; the run ends as
+// violated when no step down to 1e-12·T stays inside.
+RunMetrics SimulateContinuous(const OdePlant& plant, const Controller& controller, const SimulationOptions& options,
+                              double abs_tol, double rel_tol, TraceSink* trace);
 
 }  // namespace ppcbed

@@ -31,5 +31,6 @@ ppcbed_test(cli_tests
   cli/prepared_run_test.cc
   cli/ppcbed_cli_test.cc
   cli/paper_msd_test.cc
+  cli/cross_engine_test.cc
 )
 add_dependencies(cli_tests ppcbed)

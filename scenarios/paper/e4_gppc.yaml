@@ -1,6 +1,11 @@
 # E4 (paper Fig. 4): the MSD from x1(0) = −0.6 m, e(0) = 0, baseline (fixed delta = 3).
-engine: mujoco
+engine: mujoco                         # --set engine=ode runs the same experiment on the reference engine
 model: ../../models/msd.xml
+ode:                                   # the same MSD as the paper writes it: x2' = u - (k/m) x1 - (c/m) x2 + d
+  theta: [-8, -2]                      # [-k/m, -c/m], unknown to the controller
+  phi1: [[0, 0], [0, 0]]
+  phi2: [[1, 0], [0, 1]]
+  input_limit: 20                      # N, as the model's ctrlrange
 initial: {x1: -0.6, x2: 0.0}            # m, m/s
 duration: 5.0                          # s
 control_period: 0.001                  # s (the paper does not state one)

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "config_error.h"
+#include "ode_plant.h"
 #include "mujoco_error.h"
 #include "registry.h"
 
@@ -36,33 +37,27 @@ const char* IntegratorName(int integrator) {
   return "?";
 }
 
-}  // namespace
-
-PreparedRun PrepareRun(const std::string& scenario_file, const std::vector<std::string>& overrides) {
-  PreparedRun run;
-  run.scenario_file = scenario_file;
-  ScenarioDocument doc = LoadScenarioDocument(scenario_file, overrides);
-  YamlSection root(doc.root, doc.origin, "");
-  run.scenario = ParseScenario(root);
-  const Scenario& s = run.scenario;
-
+// Loads the model, applies the physics overrides and binds the plant; returns the control period.
+double BuildMujocoPlant(PreparedRun* run, YamlSection& root) {
+  const Scenario& s = run->scenario;
   try {
-    run.model = LoadModelFromFile(s.model);
+    run->model = LoadModelFromFile(s.model);
   } catch (const MujocoError& error) {
     root.Fail("model", error.what());
   }
-  ApplyPhysicsOverrides(s, run.model.get());
-  const double timestep = run.model->opt.timestep;
+  ApplyPhysicsOverrides(s, run->model.get());
+  const double timestep = run->model->opt.timestep;
   YamlSection physics = root.Section("physics");
   physics.Double("timestep", timestep);
-  physics.String("integrator", std::string(IntegratorName(run.model->opt.integrator)));
+  physics.String("integrator", std::string(IntegratorName(run->model->opt.integrator)));
   const double control_period = s.control_period.value_or(timestep);
   root.Double("control_period", control_period);
   const int steps = StepsPerControl(control_period, timestep, root);
 
   std::unique_ptr<MujocoPlant> plant;
   try {
-    plant = std::make_unique<MujocoPlant>(run.model.get(), "'" + s.model + "'", s.plant, s.disturbance, s.reference, steps);
+    plant = std::make_unique<MujocoPlant>(run->model.get(), "'" + s.model + "'", s.plant, s.disturbance, s.reference,
+                                          steps);
   } catch (const std::invalid_argument& error) {
     root.Fail("plant", error.what());
   }
@@ -72,25 +67,59 @@ PreparedRun PrepareRun(const std::string& scenario_file, const std::vector<std::
                                        " N (its ctrlrange); the model is the source of truth");
   }
   root.Section("plant").Double("input_limit", plant->input_limit());
+  run->plant = std::move(plant);
+  return control_period;
+}
+
+double BuildOdePlant(PreparedRun* run, YamlSection& root) {
+  const Scenario& s = run->scenario;
+  const double control_period = s.control_period.value_or(0.001);
+  root.Double("control_period", control_period);
+  if (s.physics_given) root.Fail("physics", "applies to engine mujoco only (the ode engine is adaptive: see ode.abs_tol)");
+  auto plant = std::make_unique<OdePlant>(s.ode->Spec(s.disturbance, control_period));
+  run->ode_plant = plant.get();
+  run->plant = std::move(plant);
+  return control_period;
+}
+
+}  // namespace
+
+PreparedRun PrepareRun(const std::string& scenario_file, const std::vector<std::string>& overrides) {
+  PreparedRun run;
+  run.scenario_file = scenario_file;
+  ScenarioDocument doc = LoadScenarioDocument(scenario_file, overrides);
+  YamlSection root(doc.root, doc.origin, "");
+  run.scenario = ParseScenario(root);
+  const Scenario& s = run.scenario;
+  const double control_period = s.engine == "ode" ? BuildOdePlant(&run, root) : BuildMujocoPlant(&run, root);
 
   YamlSection controller = root.Section("controller", true);
-  run.controller = MakeController(controller, plant->order());
+  run.controller = MakeController(controller, run.plant->order());
   run.controller_name = run.controller->name();
   root.RejectUnknownKeys();
 
   run.options.duration = s.duration;
   run.options.control_period = control_period;
-  run.options.x0 = Eigen::Vector2d(s.x1, s.x2);
+  run.options.x0 = run.plant->order() == 1 ? Eigen::VectorXd::Constant(1, s.x1) : Eigen::VectorXd(Eigen::Vector2d(s.x1, s.x2));
   run.options.reference = s.reference;
   run.options.settling_band = s.settling_band;
   run.options.divergence_limit = s.divergence_limit;
-  run.plant = std::move(plant);
 
   YAML::Emitter emitter;
   emitter << YAML::Comment("resolved by ppcbed from " + scenario_file + ": every default filled in")
           << YAML::Newline << root.Resolved();
   run.resolved_yaml = std::string(emitter.c_str()) + "\n";
   return run;
+}
+
+RunMetrics SimulatePrepared(PreparedRun& run, TraceSink* trace, const std::atomic<bool>* stop) {
+  SimulationOptions options = run.options;
+  options.stop = stop;
+  if (run.ode_plant != nullptr && run.scenario.ode->continuous) {
+    return SimulateContinuous(*run.ode_plant, *run.controller, options, run.scenario.ode->abs_tol,
+                              run.scenario.ode->rel_tol, trace);
+  }
+  return Simulate(*run.plant, *run.controller, options, trace);
 }
 
 }  // namespace ppcbed

@@ -2,6 +2,7 @@
 // plant bound, the controller built, and the resolved scenario text.
 #pragma once
 
+#include <atomic>
 #include <memory>
 #include <string>
 #include <vector>
@@ -19,6 +20,7 @@ struct PreparedRun {
   Scenario scenario;
   ModelPtr model;
   std::unique_ptr<Plant> plant;
+  OdePlant* ode_plant = nullptr;  // set for engine ode (owned by `plant`)
   std::unique_ptr<Controller> controller;
   std::string controller_name;
   SimulationOptions options;
@@ -27,5 +29,9 @@ struct PreparedRun {
 
 // Throws ConfigError (scenario problems, with file/key/line) or MujocoError (model problems).
 PreparedRun PrepareRun(const std::string& scenario_file, const std::vector<std::string>& overrides);
+
+// Runs the prepared closed loop with the engine and mode the scenario names (sampled loop, or
+// the continuous-time loop for `ode.continuous: true`).
+RunMetrics SimulatePrepared(PreparedRun& run, TraceSink* trace, const std::atomic<bool>* stop = nullptr);
 
 }  // namespace ppcbed

@@ -79,10 +79,8 @@ RunReport ExecuteRun(PreparedRun& run, const std::string& out_dir, const std::at
   WriteFileAtomically((dir / "scenario.resolved.yaml").string(), run.resolved_yaml);
 
   CsvTraceWriter trace((dir / "trace.csv").string());
-  SimulationOptions options = run.options;
-  options.stop = stop;
   const auto start = std::chrono::steady_clock::now();
-  report.metrics = Simulate(*run.plant, *run.controller, options, &trace);
+  report.metrics = SimulatePrepared(run, &trace, stop);
   trace.Close();
   report.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   WriteFileAtomically((dir / "summary.json").string(), SummaryJson(run, report.metrics, report.wall_time_s));

@@ -1,0 +1,28 @@
+# E2 (paper Fig. 2): x1' = x2 + theta x1, x2' = u, theta = 1 (open-loop unstable), |u| <= 20,
+# y_d = 0, x2(0) = 0, proposed controller (Table II, law (16)). The paper gives no x1(0):
+# `ppcbed paper` scans it; 1.0 here.
+engine: ode
+ode:
+  theta: [1]
+  phi1: [[1, 0]]                       # phi1 = x1
+  phi2: [[0, 0]]                       # phi2 = 0
+  input_limit: 20
+initial: {x1: 1.0, x2: 0.0}
+duration: 10.0
+control_period: 0.001
+reference: {type: constant, value: 0.0}
+controller:
+  name: sappc
+  c: [5, 10]
+  gamma: 1
+  psi_inf: 0.05
+  lambda: 5
+  theta_max: 2
+  theta_hat0: [0]
+  phi1: [[1, 0]]
+  phi2: [[0, 0]]
+  rho1: 2
+  rho2: 10
+  eps0: 0
+outputs:
+  settling_band: 0.05                  # = Psi_inf
