@@ -248,6 +248,8 @@ RunMetrics Simulate(Plant& plant, const Controller& controller, const Simulation
 
 namespace {
 
+constexpr long kMaxStepsPerInterval = 20000;
+
 // Thrown from inside the integrator's right-hand side when a trial point leaves the funnel.
 struct LeftTheFunnel {
   double t;
@@ -314,8 +316,17 @@ RunMetrics SimulateContinuous(const OdePlant& plant, const Controller& controlle
     for (Eigen::Index i = 0; i < m; ++i) y[n + i] = s[i];
     double t = t_k;
     const double t_next = static_cast<double>(k + 1) * T;
+    // Step budget: an explicit method on a stiff stretch would crawl for hours; end the run
+    // instead, naming the time and the step it had shrunk to.
+    long steps = 0;
     try {
       while (t < t_next) {
+        if (++steps > kMaxStepsPerInterval) {
+          recorder.End(RunStatus::kDiverged, t, "integrator step", dt,
+                       "the continuous-time loop is too stiff for Dormand-Prince here (more than " +
+                           std::to_string(kMaxStepsPerInterval) + " steps in one output period)");
+          break;
+        }
         double h = std::min(dt, t_next - t);
         const State saved = y;
         const double t_saved = t;
@@ -334,6 +345,7 @@ RunMetrics SimulateContinuous(const OdePlant& plant, const Controller& controlle
       recorder.End(RunStatus::kViolated, left.t, "e", NAN, "|e| reached the performance function P inside the integrator");
       break;
     }
+    if (!recorder.running()) break;
     x = Eigen::Map<const Eigen::VectorXd>(y.data(), n);
     s = Eigen::Map<const Eigen::VectorXd>(y.data() + n, m);
     controller.ProjectState(&s);

@@ -56,7 +56,8 @@ RunMetrics Simulate(Plant& plant, const Controller& controller, const Simulation
 // together by controlled Dormand–Prince 5(4) (tolerances abs_tol, rel_tol), v evaluated at
 // every stage, no hold. Rows are written at t_k = k·T (T = control period, here only the output
 // period). A trial stage outside the funnel is retried with a smaller step; the run ends as
-// violated when no step down to 1e-12·T stays inside.
+// violated when no step down to 1e-12·T stays inside, and as diverged when one output period
+// needs more than 20000 steps (a stiff stretch: the explicit method would crawl).
 RunMetrics SimulateContinuous(const OdePlant& plant, const Controller& controller, const SimulationOptions& options,
                               double abs_tol, double rel_tol, TraceSink* trace);
 

@@ -4,6 +4,7 @@ add_library(ppcbed_cli
   prepared_run.cc
   run_outputs.cc
   run_table.cc
+  paper_command.cc
 )
 target_include_directories(ppcbed_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ppcbed_cli PUBLIC ppcbed_core ppcbed_controllers PRIVATE nlohmann_json::nlohmann_json CLI11::CLI11)

@@ -10,6 +10,7 @@
 
 #include "config_error.h"
 #include "mujoco_error.h"
+#include "paper_command.h"
 #include "registry.h"
 #include "run_outputs.h"
 #include "run_table.h"
@@ -85,6 +86,12 @@ int RunCli(int argc, char** argv) {
   run->add_option("--set", sets, "override a scenario key: --set initial.x1=0.3 (repeatable)");
   run->add_flag("--force", force, "replace a run already in the output folder");
   app.add_subcommand("list", "list the controllers, models and scenarios ppcbed knows");
+  PaperOptions paper_options;
+  paper_options.scenario_dir = (fs::path(PPCBED_SOURCE_DIR) / "scenarios" / "paper").string();
+  CLI::App* paper = app.add_subcommand("paper", "run the paper's experiments E1-E4 on both engines and compare");
+  paper->add_option("--out", paper_options.out_dir, "output folder (default runs/paper)");
+  paper->add_option("--scenarios", paper_options.scenario_dir, "folder with e1_sappc.yaml … e4_gppc.yaml");
+  paper->add_flag("--force", paper_options.force, "replace a paper run already in the output folder");
   std::vector<std::string> table_dirs;
   CLI::App* table = app.add_subcommand("table", "print a markdown table comparing finished runs");
   table->add_option("runs", table_dirs, "run folders (each with a summary.json)")->required();
@@ -97,6 +104,7 @@ int RunCli(int argc, char** argv) {
   }
   try {
     if (run->parsed()) return CommandRun(scenario, sets, out, force);
+    if (paper->parsed()) return RunPaper(paper_options);
     if (table->parsed()) {
       std::cout << RunTable(table_dirs);
       return 0;
