@@ -32,5 +32,6 @@ ppcbed_test(cli_tests
   cli/ppcbed_cli_test.cc
   cli/paper_msd_test.cc
   cli/cross_engine_test.cc
+  cli/paper_claims_test.cc
 )
 add_dependencies(cli_tests ppcbed)

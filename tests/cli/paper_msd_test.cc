@@ -38,10 +38,15 @@ Outcome RunScenario(const std::string& scenario, const std::vector<std::string>&
   return outcome;
 }
 
-class PaperMsdTest : public ::testing::TestWithParam<std::string> {};
+// (scenario, engine): Theorems 2 and 3 on MuJoCo and on the reference engine, sampled and
+// in continuous time.
+class PaperMsdTest : public ::testing::TestWithParam<std::tuple<std::string, std::string>> {};
 
-TEST_P(PaperMsdTest, Theorems2And3HoldOnTheMujocoModel) {
-  const Outcome o = RunScenario(GetParam());
+TEST_P(PaperMsdTest, Theorems2And3Hold) {
+  const auto& [scenario, engine] = GetParam();
+  std::vector<std::string> sets = {"engine=" + std::string(engine == "mujoco" ? "mujoco" : "ode")};
+  if (engine == "ode-continuous") sets.push_back("ode.continuous=true");
+  const Outcome o = RunScenario(scenario, sets);
   const RunMetrics& m = o.metrics;
   ASSERT_EQ(m.status, RunStatus::kOk) << m.reason;
   EXPECT_TRUE(m.warnings.empty()) << m.warnings.front();
@@ -49,7 +54,7 @@ TEST_P(PaperMsdTest, Theorems2And3HoldOnTheMujocoModel) {
   EXPECT_LT(m.final_abs_e, 0.01) << "|e| inside Ψ∞ at the end";
   const RowSink& t = o.trace;
   const int u = t.Column("u"), delta = t.Column("delta"), th1 = t.Column("theta_hat_1"), th2 = t.Column("theta_hat_2");
-  const bool adaptive = GetParam().find("sappc") != std::string::npos;
+  const bool adaptive = scenario.find("sappc") != std::string::npos;
   double max_delta = 0;
   for (const auto& row : t.rows) {
     ASSERT_LE(std::abs(row[u]), 20.0) << "t = " << row[0];
@@ -68,7 +73,14 @@ TEST_P(PaperMsdTest, Theorems2And3HoldOnTheMujocoModel) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(E3E4, PaperMsdTest, ::testing::Values("e3_sappc", "e3_gppc", "e4_sappc", "e4_gppc"));
+INSTANTIATE_TEST_SUITE_P(E3E4, PaperMsdTest,
+                         ::testing::Combine(::testing::Values("e3_sappc", "e3_gppc", "e4_sappc", "e4_gppc"),
+                                            ::testing::Values("mujoco", "ode", "ode-continuous")),
+                         [](const auto& test_info) {
+                           std::string name = std::get<0>(test_info.param) + "_" + std::get<1>(test_info.param);
+                           std::replace(name.begin(), name.end(), '-', '_');
+                           return name;
+                         });
 
 // Measured, not assumed (docs/derivation.md, "Options"): with Table II's nonlinear damping
 // the gains grow like β⁴ and the sampled loop blows up, at 1 ms and at 0.1 ms control periods:

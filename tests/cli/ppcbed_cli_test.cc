@@ -78,6 +78,22 @@ TEST(PpcbedCliTest, TableComparesFinishedRuns) {
   EXPECT_NE(missing.output.find("no summary.json in '/nonexistent/run'"), std::string::npos) << missing.output;
 }
 
+TEST(PpcbedCliTest, PaperWritesTheComparisonAndEveryRun) {
+  const fs::path out = Out("paper");
+  const Result r = Ppcbed("paper --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::ifstream in(out / "paper.json");
+  const nlohmann::json paper = nlohmann::json::parse(in);
+  EXPECT_EQ(paper["runs"].size(), 20u + 8u + 12u);
+  for (const auto& run : paper["runs"]) {
+    EXPECT_TRUE(fs::exists(out / "runs" / run["id"].get<std::string>() / "summary.json")) << run["id"];
+  }
+  EXPECT_EQ(paper["claims"].size(), 6u);
+  EXPECT_EQ(paper["cross_engine"].size(), 4u);
+  EXPECT_TRUE(fs::exists(out / "paper.md"));
+  EXPECT_EQ(Ppcbed("paper --out " + out.string()).code, 2) << "refuses to overwrite without --force";
+}
+
 TEST(PpcbedCliTest, ListNamesControllersModelsAndScenarios) {
   const Result r = Ppcbed("list");
   ASSERT_EQ(r.code, 0) << r.output;

@@ -75,7 +75,13 @@ INSTANTIATE_TEST_SUITE_P(E1InitialErrors, Theorem1Test,
                          ::testing::Values(Theorem1Case{-10, PsiForm::kRate}, Theorem1Case{-2, PsiForm::kRate},
                                            Theorem1Case{0.5, PsiForm::kRate}, Theorem1Case{3, PsiForm::kRate},
                                            Theorem1Case{20, PsiForm::kRate}, Theorem1Case{-2, PsiForm::kLiteral},
-                                           Theorem1Case{3, PsiForm::kLiteral}, Theorem1Case{20, PsiForm::kLiteral}));
+                                           Theorem1Case{3, PsiForm::kLiteral}, Theorem1Case{20, PsiForm::kLiteral}),
+                         [](const auto& test_info) {
+                           std::string name = (test_info.param.form == PsiForm::kRate ? "Rate_e0_" : "Literal_e0_") +
+                                              std::to_string(static_cast<int>(test_info.param.e0 * 10));
+                           std::replace(name.begin(), name.end(), '-', 'm');
+                           return name;
+                         });
 
 }  // namespace
 }  // namespace ppcbed::ppc

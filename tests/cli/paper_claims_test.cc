@@ -1,0 +1,60 @@
+// The paper's claims on E1 and E2 as checks of what this implementation measures
+// (docs/reproduction.md gives the numbers). E3/E4 claims: paper_msd_test.cc.
+#include <gtest/gtest.h>
+
+#include "prepared_run.h"
+#include "test_support.h"
+
+namespace ppcbed {
+namespace {
+
+using testing::SourcePath;
+
+RunMetrics RunExperiment(const std::string& scenario, const std::vector<std::string>& sets) {
+  PreparedRun run = PrepareRun(SourcePath("scenarios/paper/" + scenario + ".yaml"), sets);
+  return SimulatePrepared(run, nullptr);
+}
+
+// E1 (no saturation): for the same initial error the proposed law needs a lower input peak
+// than δ = 0.01, in continuous time and in the 1 ms sampled loop. The margin is small for small
+// errors (0.5 % at e(0) = 0.5) and grows with the error (17 % at e(0) = 10).
+TEST(PaperClaimsTest, E1ProposedNeedsALowerInputPeak) {
+  for (const char* mode : {"ode.continuous=true", "ode.continuous=false"}) {
+    for (double e0 : {0.5, 1.0, 2.0, 5.0, 10.0}) {
+      const std::string x = "initial.x1=" + std::to_string(e0);
+      const RunMetrics proposed = RunExperiment("e1_sappc", {mode, x});
+      const RunMetrics fixed = RunExperiment("e1_gppc", {mode, x});
+      ASSERT_EQ(proposed.status, RunStatus::kOk);
+      ASSERT_EQ(fixed.status, RunStatus::kOk);
+      EXPECT_LT(proposed.peak_abs_u, fixed.peak_abs_u) << mode << " e0 = " << e0;
+      // Similar tracking: both settle into Ψ∞ within 10 % of each other.
+      EXPECT_NEAR(*proposed.settling_time, *fixed.settling_time, 0.1 * *fixed.settling_time) << e0;
+    }
+  }
+  const RunMetrics proposed = RunExperiment("e1_sappc", {"initial.x1=10", "ode.continuous=true"});
+  const RunMetrics fixed = RunExperiment("e1_gppc", {"initial.x1=10", "ode.continuous=true"});
+  EXPECT_LT(proposed.peak_abs_u, 0.85 * fixed.peak_abs_u);
+}
+
+// E2 (ū = 20, open-loop unstable): x1(0) = 5 m is lost by δ = 0.05 and kept by the proposed
+// controller; 4 m is kept by both, 6 m by neither (limits 5.43 m and 4.53 m).
+TEST(PaperClaimsTest, E2HasAStateOnlyTheProposedHandles) {
+  EXPECT_EQ(RunExperiment("e2_sappc", {"initial.x1=5"}).status, RunStatus::kOk);
+  EXPECT_EQ(RunExperiment("e2_gppc", {"initial.x1=5"}).status, RunStatus::kViolated);
+  EXPECT_EQ(RunExperiment("e2_sappc", {"initial.x1=4"}).status, RunStatus::kOk);
+  EXPECT_EQ(RunExperiment("e2_gppc", {"initial.x1=4"}).status, RunStatus::kOk);
+  EXPECT_NE(RunExperiment("e2_sappc", {"initial.x1=6"}).status, RunStatus::kOk);
+  EXPECT_NE(RunExperiment("e2_gppc", {"initial.x1=6"}).status, RunStatus::kOk);
+}
+
+// E2, "for the same initial error the proposed converges faster": from x1(0) = 1 m it settles
+// into Ψ∞ = 0.05 first (0.776 s against 0.804 s).
+TEST(PaperClaimsTest, E2ProposedSettlesFirstFromTheSameState) {
+  const RunMetrics proposed = RunExperiment("e2_sappc", {"initial.x1=1"});
+  const RunMetrics fixed = RunExperiment("e2_gppc", {"initial.x1=1"});
+  ASSERT_TRUE(proposed.settling_time && fixed.settling_time);
+  EXPECT_LT(*proposed.settling_time, *fixed.settling_time);
+}
+
+}  // namespace
+}  // namespace ppcbed
