@@ -13,6 +13,7 @@ packages=(
   libcli11-dev             # command line
   libgtest-dev             # tests (GoogleTest, gtest_discover_tests)
   libboost-dev             # Boost.Odeint for the reference ODE engine
+  libsundials-dev          # CVODE (BDF) for stiff continuous-time runs
 )
 
 missing=()

@@ -6,6 +6,7 @@ add_library(ppcbed_core
   mujoco_handles.cc
   mujoco_plant.cc
   ode_plant.cc
+  continuous_integrators.cc
   scenario.cc
   signals.cc
   simulation.cc
@@ -15,5 +16,6 @@ target_include_directories(ppcbed_core PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}
   ${PROJECT_SOURCE_DIR}/controllers)
 find_package(Boost 1.74 REQUIRED)
-target_link_libraries(ppcbed_core PUBLIC mujoco::mujoco Eigen3::Eigen yaml-cpp PRIVATE Boost::headers)
+find_package(SUNDIALS 6 REQUIRED)
+target_link_libraries(ppcbed_core PUBLIC mujoco::mujoco Eigen3::Eigen yaml-cpp PRIVATE Boost::headers SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared)
 target_compile_options(ppcbed_core PRIVATE ${PPCBED_WARNINGS})

@@ -51,6 +51,7 @@ OdeScenario ParseOde(YamlSection section) {
   ode.abs_tol = section.Double("abs_tol", ode.abs_tol);
   ode.rel_tol = section.Double("rel_tol", ode.rel_tol);
   ode.continuous = section.Bool("continuous", false);
+  ode.integrator = section.String("integrator", ode.integrator, {"dopri5", "cvode"});
   section.RejectUnknownKeys();
   const size_t r = ode.theta.size(), n = static_cast<size_t>(ode.order());
   auto check = [&](const std::vector<std::vector<double>>& phi, const char* key) {

@@ -25,6 +25,7 @@ struct OdeScenario {
   double input_limit = INFINITY;              // ode.input_limit [N]: ū; .inf = no saturation
   double abs_tol = 1e-10, rel_tol = 1e-10;    // ode.abs_tol, ode.rel_tol: Dormand–Prince tolerances
   bool continuous = false;                    // ode.continuous: control inside the integrator, no hold
+  std::string integrator = "dopri5";          // ode.integrator (continuous only): dopri5 | cvode
 
   int order() const { return phi2.empty() ? 1 : 2; }
   OdePlantSpec Spec(const SignalSpec& disturbance, double control_period) const;

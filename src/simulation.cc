@@ -4,9 +4,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include <boost/numeric/odeint.hpp>
-
 #include "config_error.h"
+#include "continuous_integrators.h"
 
 namespace ppcbed {
 
@@ -246,21 +245,8 @@ RunMetrics Simulate(Plant& plant, const Controller& controller, const Simulation
   return recorder.Finish(completed, end_time, plant.state()[0] - reference.Value(end_time), plant.warnings());
 }
 
-namespace {
-
-constexpr long kMaxStepsPerInterval = 20000;
-
-// Thrown from inside the integrator's right-hand side when a trial point leaves the funnel.
-struct LeftTheFunnel {
-  double t;
-};
-
-}  // namespace
-
 RunMetrics SimulateContinuous(const OdePlant& plant, const Controller& controller, const SimulationOptions& options,
-                              double abs_tol, double rel_tol, TraceSink* trace) {
-  namespace odeint = boost::numeric::odeint;
-  using State = std::vector<double>;
+                              const ContinuousOptions& integration, TraceSink* trace) {
   const int n = plant.order();
   const long updates = UpdateCount(options, n);
   const double T = options.control_period;
@@ -278,26 +264,28 @@ RunMetrics SimulateContinuous(const OdePlant& plant, const Controller& controlle
   ControlOutput out = SizedOutput(controller, m);
   ControlOutput trial = SizedOutput(controller, m);
   Eigen::VectorXd x = options.x0, x_dot(n), trial_s(m);
+  ControlContext trial_context;
+  trial_context.input_limit = u_max;
 
   // y = [x; s]: the plant and the controller state integrated together, v evaluated at
   // every stage (no hold).
-  auto system = [&](const State& y, State& dy, double t) {
-    ControlContext c;
-    c.t = t;
-    c.input_limit = u_max;
-    c.x = Eigen::Map<const Eigen::VectorXd>(y.data(), n);
-    c.reference = reference.Sample(t);
-    trial_s = Eigen::Map<const Eigen::VectorXd>(y.data() + n, m);
+  auto rhs = [&](double t, const double* y, double* dy) {
+    trial_context.t = t;
+    trial_context.x = Eigen::Map<const Eigen::VectorXd>(y, n);
+    trial_context.reference = reference.Sample(t);
+    trial_s = Eigen::Map<const Eigen::VectorXd>(y + n, m);
     trial.funnel_violated = false;
-    controller.Evaluate(c, trial_s, &trial);
-    if (trial.funnel_violated || !std::isfinite(trial.v)) throw LeftTheFunnel{t};
-    plant.Derivative(t, c.x, saturate(trial.v), &x_dot);
+    controller.Evaluate(trial_context, trial_s, &trial);
+    if (trial.funnel_violated || !std::isfinite(trial.v)) return false;
+    plant.Derivative(t, trial_context.x, saturate(trial.v), &x_dot);
     for (int i = 0; i < n; ++i) dy[i] = x_dot[i];
     for (Eigen::Index i = 0; i < m; ++i) dy[n + i] = trial.state_dot[i];
+    return true;
   };
-  auto stepper = odeint::make_controlled(abs_tol, rel_tol, odeint::runge_kutta_dopri5<State>());
-  State y(static_cast<size_t>(n + m));
-  double dt = T / 4;
+  std::unique_ptr<ContinuousIntegrator> integrator = MakeContinuousIntegrator(
+      integration.integrator, rhs, static_cast<int>(n + m), integration.abs_tol, integration.rel_tol);
+  std::vector<double> y(static_cast<size_t>(n + m));
+  bool restarted = true;
 
   long k = 0;
   for (; k < updates; ++k) {
@@ -314,41 +302,21 @@ RunMetrics SimulateContinuous(const OdePlant& plant, const Controller& controlle
 
     for (int i = 0; i < n; ++i) y[i] = x[i];
     for (Eigen::Index i = 0; i < m; ++i) y[n + i] = s[i];
-    double t = t_k;
-    const double t_next = static_cast<double>(k + 1) * T;
-    // Step budget: an explicit method on a stiff stretch would crawl for hours; end the run
-    // instead, naming the time and the step it had shrunk to.
-    long steps = 0;
-    try {
-      while (t < t_next) {
-        if (++steps > kMaxStepsPerInterval) {
-          recorder.End(RunStatus::kDiverged, t, "integrator step", dt,
-                       "the continuous-time loop is too stiff for Dormand-Prince here (more than " +
-                           std::to_string(kMaxStepsPerInterval) + " steps in one output period)");
-          break;
-        }
-        double h = std::min(dt, t_next - t);
-        const State saved = y;
-        const double t_saved = t;
-        try {
-          stepper.try_step(system, y, t, h);  // success: t advanced; fail: y, t unchanged
-          dt = h;                             // the step size the controller suggests next
-        } catch (const LeftTheFunnel&) {
-          // A trial stage left the funnel: retry smaller, unless the step is already tiny.
-          y = saved;
-          t = t_saved;
-          if (h < 1e-12 * T) throw;
-          dt = h / 4;
-        }
-      }
-    } catch (const LeftTheFunnel& left) {
-      recorder.End(RunStatus::kViolated, left.t, "e", NAN, "|e| reached the performance function P inside the integrator");
+    const IntegrationOutcome outcome = integrator->Integrate(t_k, static_cast<double>(k + 1) * T, &y, restarted);
+    if (outcome.kind == IntegrationOutcome::Kind::kLeftFunnel) {
+      recorder.End(RunStatus::kViolated, outcome.t, "e", NAN,
+                   "|e| reached the performance function P inside the integrator");
       break;
     }
-    if (!recorder.running()) break;
+    if (outcome.kind != IntegrationOutcome::Kind::kReached) {
+      recorder.End(RunStatus::kDiverged, outcome.t, "integrator", 0.0, outcome.detail);
+      break;
+    }
     x = Eigen::Map<const Eigen::VectorXd>(y.data(), n);
     s = Eigen::Map<const Eigen::VectorXd>(y.data() + n, m);
+    const Eigen::VectorXd before = s;
     controller.ProjectState(&s);
+    restarted = s != before;
   }
   const bool completed = k == updates && recorder.running();
   const double end_time = completed ? static_cast<double>(updates) * T : static_cast<double>(k) * T;

@@ -52,13 +52,17 @@ std::vector<std::string> TraceColumns(int order, const Controller& controller);
 RunMetrics Simulate(Plant& plant, const Controller& controller, const SimulationOptions& options,
                     TraceSink* trace);
 
+struct ContinuousOptions {
+  std::string integrator = "dopri5";  // dopri5 (explicit) or cvode (BDF, for stiff stretches)
+  double abs_tol = 1e-10, rel_tol = 1e-10;
+};
+
 // The continuous-time closed loop the paper analyses: plant and controller state integrated
-// together by controlled Dormand–Prince 5(4) (tolerances abs_tol, rel_tol), v evaluated at
-// every stage, no hold. Rows are written at t_k = k·T (T = control period, here only the output
-// period). A trial stage outside the funnel is retried with a smaller step; the run ends as
-// violated when no step down to 1e-12·T stays inside, and as diverged when one output period
-// needs more than 20000 steps (a stiff stretch: the explicit method would crawl).
+// together (continuous_integrators.h), v evaluated at every stage, no hold. Rows are written
+// at t_k = k·T (T = control period, here only the output period), where the controller state
+// is also projected (ProjectState). Ends as violated when the integrator cannot stay inside
+// the funnel, as diverged when it gives up (too stiff, or failed).
 RunMetrics SimulateContinuous(const OdePlant& plant, const Controller& controller, const SimulationOptions& options,
-                              double abs_tol, double rel_tol, TraceSink* trace);
+                              const ContinuousOptions& integration, TraceSink* trace);
 
 }  // namespace ppcbed

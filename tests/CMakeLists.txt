@@ -18,6 +18,7 @@ ppcbed_test(core_tests
   src/signals_test.cc
   src/simulation_test.cc
   src/yaml_section_test.cc
+  src/continuous_integrators_test.cc
   src/scenario_test.cc
 )
 ppcbed_test(controllers_tests

@@ -31,7 +31,8 @@ struct PaperRun {
 std::vector<std::string> EngineSets(const std::string& engine) {
   if (engine == "mujoco") return {"engine=mujoco"};
   if (engine == "ode") return {"engine=ode", "ode.continuous=false"};
-  return {"engine=ode", "ode.continuous=true"};
+  // CVODE (BDF): near the funnel's edge the continuous loop turns stiff (E2 baseline from 5.42 m).
+  return {"engine=ode", "ode.continuous=true", "ode.integrator=cvode"};
 }
 
 Json Number(double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); }
@@ -322,7 +323,7 @@ int RunPaper(const PaperOptions& options) {
   std::string md = "# The paper's experiments, reproduced by `ppcbed paper`\n\n";
   md += "Every run's trace, summary and resolved scenario are under `runs/<id>/`. Engines: `mujoco` (MJCF model, RK4 "
         "1 ms), `ode` (reference Dormand–Prince, the same sampled loop, 1 ms zero-order hold), `ode-continuous` "
-        "(control inside the integrator, no hold). Settling is into the Ψ∞ band; time saturated is |v| > ū.\n\n";
+        "(control inside the integrator, no hold; CVODE BDF, tolerance 1e-10). Settling is into the Ψ∞ band; time saturated is |v| > ū.\n\n";
   md += "| exp. | controller | engine | x1(0) | status | max \\|e\\|/P | settling [s] | peak \\|u\\| | time saturated [s] | IAE | final δ |\n";
   md += "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : runs) md += RunRow(r);

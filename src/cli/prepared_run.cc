@@ -116,8 +116,11 @@ RunMetrics SimulatePrepared(PreparedRun& run, TraceSink* trace, const std::atomi
   SimulationOptions options = run.options;
   options.stop = stop;
   if (run.ode_plant != nullptr && run.scenario.ode->continuous) {
-    return SimulateContinuous(*run.ode_plant, *run.controller, options, run.scenario.ode->abs_tol,
-                              run.scenario.ode->rel_tol, trace);
+    ContinuousOptions integration;
+    integration.integrator = run.scenario.ode->integrator;
+    integration.abs_tol = run.scenario.ode->abs_tol;
+    integration.rel_tol = run.scenario.ode->rel_tol;
+    return SimulateContinuous(*run.ode_plant, *run.controller, options, integration, trace);
   }
   return Simulate(*run.plant, *run.controller, options, trace);
 }

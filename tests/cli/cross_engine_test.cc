@@ -64,6 +64,36 @@ TEST_P(CrossEngineTest, MujocoAndReferenceOdeAgreeWithinMujocosErrorEstimate) {
   }
 }
 
+// The continuous-time loop with the two integrators, both at tolerance 1e-10: they agree to the
+// accumulated tolerance (measured max |Δx1| 1.7e-9 m on E3, asserted < 1e-7 m: 1e3 times the
+// local tolerance), so the continuous results do not depend on the integrator.
+TEST(ContinuousLoopTest, DormandPrinceAndCvodeAgree) {
+  for (const char* scenario : {"e3_sappc", "e3_gppc"}) {
+    const std::vector<std::string> base = {"duration=2", "engine=ode", "ode.continuous=true"};
+    std::vector<std::string> dopri = base, cvode = base;
+    dopri.push_back("ode.integrator=dopri5");
+    cvode.push_back("ode.integrator=cvode");
+    const ColumnSink a = RunColumns(scenario, dopri), b = RunColumns(scenario, cvode);
+    EXPECT_LT(MaxAbsDifference(a.data[0], b.data[0]), 1e-7) << scenario;
+  }
+}
+
+// E2's baseline from x1(0) = 5.42 m: near the funnel's edge ξ and v grow to 1e9 and the loop
+// turns stiff. Dormand–Prince stops and says so; CVODE reaches the violation, at the instant
+// the sampled loop reports it (0.262 s).
+TEST(ContinuousLoopTest, StiffEdgeNeedsCvode) {
+  auto run = [](const std::string& integrator) {
+    PreparedRun prepared = PrepareRun(SourcePath("scenarios/paper/e2_gppc.yaml"),
+                                      {"initial.x1=5.42", "ode.continuous=true", "ode.integrator=" + integrator});
+    return SimulatePrepared(prepared, nullptr);
+  };
+  const RunMetrics dopri = run("dopri5"), cvode = run("cvode");
+  EXPECT_EQ(dopri.status, RunStatus::kDiverged);
+  EXPECT_NE(dopri.reason.find("too stiff"), std::string::npos) << dopri.reason;
+  EXPECT_EQ(cvode.status, RunStatus::kViolated);
+  EXPECT_NEAR(*cvode.failure_time, 0.262, 0.001);
+}
+
 INSTANTIATE_TEST_SUITE_P(PaperMsd, CrossEngineTest, ::testing::Values("e3_sappc", "e3_gppc", "e4_sappc", "e4_gppc"));
 
 }  // namespace

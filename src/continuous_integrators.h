@@ -1,0 +1,36 @@
+// Integrators for the continuous-time closed loop (SimulateContinuous): Boost.Odeint's
+// controlled Dormand–Prince 5(4), explicit, and SUNDIALS CVODE (BDF with a dense
+// difference-quotient Jacobian), for the stiff stretches near the funnel's edge where the
+// compensator ξ and the command grow by orders of magnitude.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace ppcbed {
+
+// ẏ = f(t, y). Returns false when (t, y) is outside the funnel, where f is undefined.
+using ClosedLoopRhs = std::function<bool(double t, const double* y, double* y_dot)>;
+
+struct IntegrationOutcome {
+  enum class Kind { kReached, kLeftFunnel, kTooStiff, kFailed };
+  Kind kind = Kind::kReached;
+  double t = 0.0;       // where it stopped
+  std::string detail;   // for kTooStiff / kFailed
+};
+
+class ContinuousIntegrator {
+ public:
+  virtual ~ContinuousIntegrator() = default;
+  // Integrates y from t0 to t1. `restarted` says y was changed since the last call (the
+  // caller projected it), so multistep history must be dropped.
+  virtual IntegrationOutcome Integrate(double t0, double t1, std::vector<double>* y, bool restarted) = 0;
+};
+
+// `name`: "dopri5" or "cvode". Throws std::invalid_argument for another name.
+std::unique_ptr<ContinuousIntegrator> MakeContinuousIntegrator(const std::string& name, ClosedLoopRhs rhs, int size,
+                                                               double abs_tol, double rel_tol);
+
+}  // namespace ppcbed
