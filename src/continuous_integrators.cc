@@ -92,6 +92,7 @@ class Cvode final : public ContinuousIntegrator {
         Check(CVodeSetLinearSolver(memory_, solver_, matrix_), "CVodeSetLinearSolver");
         Check(CVodeSetUserData(memory_, this), "CVodeSetUserData");
         Check(CVodeSetMaxNumSteps(memory_, 200000), "CVodeSetMaxNumSteps");
+        Check(CVodeSetErrHandlerFn(memory_, &Cvode::RecordError, this), "CVodeSetErrHandlerFn");
         initialized_ = true;
       } else {
         Check(CVodeReInit(memory_, t0, y_), "CVodeReInit");
@@ -107,7 +108,8 @@ class Cvode final : public ContinuousIntegrator {
     if (flag == CV_TOO_MUCH_WORK) {
       return {IntegrationOutcome::Kind::kTooStiff, reached, "CVODE took more than 200000 steps in one output period"};
     }
-    return {IntegrationOutcome::Kind::kFailed, reached, std::string("CVODE failed: ") + CVodeGetReturnFlagName(flag)};
+    return {IntegrationOutcome::Kind::kFailed, reached,
+            std::string("CVODE failed: ") + CVodeGetReturnFlagName(flag) + " (" + last_error_ + ")"};
   }
 
  private:
@@ -116,6 +118,10 @@ class Cvode final : public ContinuousIntegrator {
     if (self->rhs_(t, N_VGetArrayPointer(y), N_VGetArrayPointer(y_dot))) return 0;
     self->left_at_ = t;
     return 1;  // recoverable: CVODE retries with a smaller step
+  }
+  // CVODE's own messages go into the outcome, not to stderr.
+  static void RecordError(int /*code*/, const char* /*module*/, const char* /*function*/, char* message, void* user) {
+    static_cast<Cvode*>(user)->last_error_ = message;
   }
   void Check(int flag, const char* what) {
     if (flag < 0) throw std::runtime_error(std::string(what) + " failed: " + CVodeGetReturnFlagName(flag));
@@ -142,6 +148,7 @@ class Cvode final : public ContinuousIntegrator {
   void* memory_ = nullptr;
   bool initialized_ = false;
   double left_at_ = NAN;
+  std::string last_error_;
 };
 
 }  // namespace
