@@ -1,5 +1,7 @@
 #include "registry.h"
 
+#include "matrix_rows.h"
+
 #include "classic/saturated_pid.h"
 #include "ppc/ppc_backstepping.h"
 
@@ -14,23 +16,15 @@ std::unique_ptr<Controller> MakePid(YamlSection& p, int order) {
   return std::make_unique<SaturatedPid>(params, order);
 }
 
-Eigen::MatrixXd ToMatrix(const std::vector<std::vector<double>>& rows) {
-  Eigen::MatrixXd m(static_cast<Eigen::Index>(rows.size()), rows.empty() ? 0 : static_cast<Eigen::Index>(rows[0].size()));
-  for (size_t i = 0; i < rows.size(); ++i) {
-    for (size_t j = 0; j < rows[i].size(); ++j) m(i, j) = rows[i][j];
-  }
-  return m;
-}
-
 // Keys shared by sappc and gppc (controllers/ppc/ppc_backstepping.h lists them with units).
 ppc::PpcParams ReadPpcCommon(YamlSection& p, int order, ppc::DecayLaw decay) {
   ppc::PpcParams params;
   params.decay = decay;
   params.c = p.Vector("c");
-  params.phi1 = ToMatrix(p.Rows("phi1"));
+  params.phi1 = RowsToMatrix(p.Rows("phi1"));
   const int r = static_cast<int>(params.phi1.rows());
-  if (order >= 2) params.phi2 = ToMatrix(p.Rows("phi2"));
-  params.gamma = ToMatrix(p.Matrix("gamma", r));
+  if (order >= 2) params.phi2 = RowsToMatrix(p.Rows("phi2"));
+  params.gamma = RowsToMatrix(p.Matrix("gamma", r));
   params.psi_inf = p.Double("psi_inf");
   params.theta_max = p.Double("theta_max");
   const std::vector<double> theta0 = p.Vector("theta_hat0", std::vector<double>(r, 0.0));

@@ -1,5 +1,7 @@
 #include "scenario.h"
 
+#include "matrix_rows.h"
+
 #include <cmath>
 #include <filesystem>
 
@@ -32,14 +34,6 @@ SignalSpec ParseSignal(YamlSection section, const std::string& default_type) {
     section.Fail("type", error.what());
   }
   return spec;
-}
-
-Eigen::MatrixXd ToMatrix(const std::vector<std::vector<double>>& rows) {
-  Eigen::MatrixXd m(static_cast<Eigen::Index>(rows.size()), rows.empty() ? 0 : static_cast<Eigen::Index>(rows[0].size()));
-  for (size_t i = 0; i < rows.size(); ++i) {
-    for (size_t j = 0; j < rows[i].size(); ++j) m(i, j) = rows[i][j];
-  }
-  return m;
 }
 
 OdeScenario ParseOde(YamlSection section) {
@@ -76,8 +70,8 @@ OdeScenario ParseOde(YamlSection section) {
 OdePlantSpec OdeScenario::Spec(const SignalSpec& disturbance, double control_period) const {
   OdePlantSpec spec;
   spec.theta = Eigen::Map<const Eigen::VectorXd>(theta.data(), static_cast<Eigen::Index>(theta.size()));
-  spec.phi.push_back(ToMatrix(phi1));
-  if (!phi2.empty()) spec.phi.push_back(ToMatrix(phi2));
+  spec.phi.push_back(RowsToMatrix(phi1));
+  if (!phi2.empty()) spec.phi.push_back(RowsToMatrix(phi2));
   spec.input_limit = input_limit;
   spec.disturbance = disturbance;
   spec.control_period = control_period;

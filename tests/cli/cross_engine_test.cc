@@ -11,29 +11,17 @@
 
 #include "prepared_run.h"
 #include "test_support.h"
+#include "trace_capture.h"
 
 namespace ppcbed {
 namespace {
 
 using testing::SourcePath;
 
-class ColumnSink final : public TraceSink {
- public:
-  explicit ColumnSink(std::vector<std::string> wanted) : wanted_(std::move(wanted)), data(wanted_.size()) {}
-  void Begin(const std::vector<std::string>& columns) override {
-    for (const auto& w : wanted_) index_.push_back(static_cast<int>(std::find(columns.begin(), columns.end(), w) - columns.begin()));
-  }
-  void Row(const std::vector<double>& v) override {
-    for (size_t i = 0; i < index_.size(); ++i) data[i].push_back(v[index_[i]]);
-  }
-  std::vector<std::string> wanted_;
-  std::vector<int> index_;
-  std::vector<std::vector<double>> data;
-};
 
-ColumnSink RunColumns(const std::string& scenario, const std::vector<std::string>& sets) {
+testing::TraceCapture RunColumns(const std::string& scenario, const std::vector<std::string>& sets) {
   PreparedRun run = PrepareRun(SourcePath("scenarios/paper/" + scenario + ".yaml"), sets);
-  ColumnSink sink({"x1", "u"});
+  testing::TraceCapture sink;
   const RunMetrics m = SimulatePrepared(run, &sink);
   EXPECT_EQ(m.status, RunStatus::kOk) << scenario << ": " << m.reason;
   return sink;
@@ -50,17 +38,18 @@ class CrossEngineTest : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(CrossEngineTest, MujocoAndReferenceOdeAgreeWithinMujocosErrorEstimate) {
   const std::string scenario = GetParam();
-  const ColumnSink mujoco = RunColumns(scenario, {"duration=3"});
-  const ColumnSink mujoco_half = RunColumns(scenario, {"duration=3", "physics.timestep=0.0005", "control_period=0.001"});
-  const ColumnSink ode = RunColumns(scenario, {"duration=3", "engine=ode"});
-  for (int c = 0; c < 2; ++c) {
-    const double estimate = 2 * MaxAbsDifference(mujoco.data[c], mujoco_half.data[c]);
-    const double between = MaxAbsDifference(mujoco.data[c], ode.data[c]);
+  const testing::TraceCapture mujoco = RunColumns(scenario, {"duration=3"});
+  const testing::TraceCapture mujoco_half =
+      RunColumns(scenario, {"duration=3", "physics.timestep=0.0005", "control_period=0.001"});
+  const testing::TraceCapture ode = RunColumns(scenario, {"duration=3", "engine=ode"});
+  for (const std::string column : {"x1", "u"}) {
+    const double estimate = 2 * MaxAbsDifference(mujoco.Values(column), mujoco_half.Values(column));
+    const double between = MaxAbsDifference(mujoco.Values(column), ode.Values(column));
     const double kappa = 25 * 0.001;
-    EXPECT_LE(between, estimate * (1 + kappa)) << scenario << " " << mujoco.wanted_[c];
-    EXPECT_GE(between, estimate * (1 - kappa)) << scenario << " " << mujoco.wanted_[c];
-    RecordProperty("max_abs_delta_" + mujoco.wanted_[c], FormatDouble(between));
-    RecordProperty("mujoco_error_estimate_" + mujoco.wanted_[c], FormatDouble(estimate));
+    EXPECT_LE(between, estimate * (1 + kappa)) << scenario << " " << column;
+    EXPECT_GE(between, estimate * (1 - kappa)) << scenario << " " << column;
+    RecordProperty("max_abs_delta_" + column, FormatDouble(between));
+    RecordProperty("mujoco_error_estimate_" + column, FormatDouble(estimate));
   }
 }
 
@@ -73,8 +62,8 @@ TEST(ContinuousLoopTest, DormandPrinceAndCvodeAgree) {
     std::vector<std::string> dopri = base, cvode = base;
     dopri.push_back("ode.integrator=dopri5");
     cvode.push_back("ode.integrator=cvode");
-    const ColumnSink a = RunColumns(scenario, dopri), b = RunColumns(scenario, cvode);
-    EXPECT_LT(MaxAbsDifference(a.data[0], b.data[0]), 1e-7) << scenario;
+    const testing::TraceCapture a = RunColumns(scenario, dopri), b = RunColumns(scenario, cvode);
+    EXPECT_LT(MaxAbsDifference(a.Values("x1"), b.Values("x1")), 1e-7) << scenario;
   }
 }
 

@@ -7,28 +7,17 @@
 
 #include "prepared_run.h"
 #include "test_support.h"
+#include "trace_capture.h"
 
 namespace ppcbed {
 namespace {
 
 using testing::SourcePath;
 
-class RowSink final : public TraceSink {
- public:
-  void Begin(const std::vector<std::string>& c) override { columns = c; }
-  void Row(const std::vector<double>& v) override { rows.push_back(v); }
-  int Column(const std::string& name) const {
-    const auto it = std::find(columns.begin(), columns.end(), name);
-    EXPECT_NE(it, columns.end()) << name;
-    return static_cast<int>(it - columns.begin());
-  }
-  std::vector<std::string> columns;
-  std::vector<std::vector<double>> rows;
-};
 
 struct Outcome {
   RunMetrics metrics;
-  RowSink trace;
+  testing::TraceCapture trace;
 };
 
 Outcome RunScenario(const std::string& scenario, const std::vector<std::string>& sets = {}) {
@@ -52,7 +41,7 @@ TEST_P(PaperMsdTest, Theorems2And3Hold) {
   EXPECT_TRUE(m.warnings.empty()) << m.warnings.front();
   EXPECT_LT(m.max_e_over_P, 1.0) << "the PF is never violated";
   EXPECT_LT(m.final_abs_e, 0.01) << "|e| inside Ψ∞ at the end";
-  const RowSink& t = o.trace;
+  const testing::TraceCapture& t = o.trace;
   const int u = t.Column("u"), delta = t.Column("delta"), th1 = t.Column("theta_hat_1"), th2 = t.Column("theta_hat_2");
   const bool adaptive = scenario.find("sappc") != std::string::npos;
   double max_delta = 0;

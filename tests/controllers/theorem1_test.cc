@@ -7,20 +7,11 @@
 #include "ode_plant.h"
 #include "ppc/ppc_backstepping.h"
 #include "simulation.h"
+#include "trace_capture.h"
 
 namespace ppcbed::ppc {
 namespace {
 
-class RowSink final : public TraceSink {
- public:
-  void Begin(const std::vector<std::string>& c) override { columns = c; }
-  void Row(const std::vector<double>& v) override { rows.push_back(v); }
-  int Column(const std::string& name) const {
-    return static_cast<int>(std::find(columns.begin(), columns.end(), name) - columns.begin());
-  }
-  std::vector<std::string> columns;
-  std::vector<std::vector<double>> rows;
-};
 
 struct Theorem1Case {
   double e0;
@@ -57,7 +48,7 @@ TEST_P(Theorem1Test, ErrorStaysInsideThePerformanceIndexFunction) {
   options.x0 = Eigen::VectorXd::Constant(1, param.e0);  // y_d = 0
   options.reference.type = "constant";
   options.divergence_limit = 1e12;
-  RowSink sink;
+  testing::TraceCapture sink;
   const RunMetrics m = Simulate(plant, controller, options, &sink);
   ASSERT_EQ(m.status, RunStatus::kOk) << m.reason;
   const int e = sink.Column("e"), pif = sink.Column("p"), P = sink.Column("P");

@@ -1,6 +1,8 @@
 // The loop's mechanics on an exactly solvable plant and scripted controllers.
 #include "simulation.h"
 
+#include "trace_capture.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -54,13 +56,6 @@ class ScriptedController final : public Controller {
   }
 };
 
-class RecordingSink final : public TraceSink {
- public:
-  void Begin(const std::vector<std::string>& c) override { columns = c; }
-  void Row(const std::vector<double>& v) override { rows.push_back(v); }
-  std::vector<std::string> columns;
-  std::vector<std::vector<double>> rows;
-};
 
 SimulationOptions Options(double duration, double period) {
   SimulationOptions o;
@@ -76,7 +71,7 @@ SimulationOptions Options(double duration, double period) {
 TEST(SimulationTest, OneRowPerControlUpdateWithTheLoopsColumns) {
   DoubleIntegrator plant(0.01);
   ScriptedController controller;
-  RecordingSink sink;
+  testing::TraceCapture sink;
   const RunMetrics m = Simulate(plant, controller, Options(1.0, 0.01), &sink);
   EXPECT_EQ(m.status, RunStatus::kOk);
   EXPECT_EQ(sink.columns, (std::vector<std::string>{"t", "x1", "x2", "yd", "e", "v", "u", "clock", "P"}));
@@ -96,7 +91,7 @@ TEST(SimulationTest, MetricsAgreeWithTheTrace) {
   ScriptedController controller;
   controller.gain = 4.0;
   controller.damping = 4.0;
-  RecordingSink sink;
+  testing::TraceCapture sink;
   const RunMetrics m = Simulate(plant, controller, Options(10.0, 0.01), &sink);
   double iae = 0, peak_u = 0, peak_v = 0, last_out = -1;
   int saturated = 0;
@@ -126,7 +121,7 @@ TEST(SimulationTest, FunnelViolationEndsTheRunAtThatUpdate) {
   controller.gain = -1.0;  // drives the error away
   controller.damping = 0.0;
   controller.funnel_width = 1.5;
-  RecordingSink sink;
+  testing::TraceCapture sink;
   const RunMetrics m = Simulate(plant, controller, Options(10.0, 0.01), &sink);
   EXPECT_EQ(m.status, RunStatus::kViolated);
   ASSERT_TRUE(m.failure_time.has_value());
@@ -142,7 +137,7 @@ TEST(SimulationTest, NonFiniteCommandIsDivergence) {
   DoubleIntegrator plant(0.01);
   ScriptedController controller;
   controller.nan_at = 0.5;
-  RecordingSink sink;
+  testing::TraceCapture sink;
   const RunMetrics m = Simulate(plant, controller, Options(10.0, 0.01), &sink);
   EXPECT_EQ(m.status, RunStatus::kDiverged);
   EXPECT_EQ(m.failure_signal, "v");
