@@ -18,12 +18,24 @@ find_package(CLI11 REQUIRED)
 
 set(PPCBED_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
 
+# Sanitizer build (`make test` runs the suite in build-sanitize/ too) and fuzzing build.
+option(PPCBED_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PPCBED_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+if(PPCBED_SANITIZE OR PPCBED_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(PPCBED_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 include(CTest)
 
 add_subdirectory(src)
 add_subdirectory(controllers)
 add_subdirectory(src/cli)
 add_subdirectory(bench)
+add_subdirectory(fuzz)
 
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)

@@ -1,8 +1,10 @@
 # The README's two commands. Both install what is missing (Debian 12, as root), then build.
 BUILD ?= build
 JOBS ?= $(shell nproc)
+MAKEFLAGS += --no-print-directory
+FUZZ_SECONDS ?= 30
 
-.PHONY: deps build demo test clean
+.PHONY: deps build demo test fuzz sanitize clean
 
 deps:
 	@./scripts/install-deps.sh
@@ -15,8 +17,22 @@ build: deps
 demo: build
 	@./scripts/demo.sh $(BUILD)
 
-test: build
+# Every test: the fuzz target for a bounded time, the suite under ASan+UBSan, then the
+# Release suite (its summary closes the output).
+test: build fuzz sanitize
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
+# libFuzzer on the scenario and --set parsers, FUZZ_SECONDS long, from the corpus in the repo.
+fuzz: deps
+	@CC=clang CXX=clang++ cmake -S . -B build-fuzz -DPPCBED_FUZZ=ON -DBUILD_TESTING=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+	@cmake --build build-fuzz -j $(JOBS) --target scenario_fuzzer
+	@./scripts/fuzz.sh build-fuzz/fuzz/scenario_fuzzer $(FUZZ_SECONDS)
+
+# The whole suite built with AddressSanitizer and UndefinedBehaviorSanitizer; any report fails.
+sanitize: deps
+	@cmake -S . -B build-sanitize -DPPCBED_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+	@cmake --build build-sanitize -j $(JOBS)
+	@cd build-sanitize && ctest --output-on-failure -j $(JOBS)
+
 clean:
-	rm -rf $(BUILD)
+	rm -rf $(BUILD) build-fuzz build-sanitize

@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 namespace ppcbed {
 namespace {
@@ -105,21 +107,29 @@ void Scenario::Validate() const {
 }
 
 ScenarioDocument LoadScenarioDocument(const std::string& path, const std::vector<std::string>& overrides) {
-  ScenarioDocument doc;
-  doc.origin = std::make_shared<YamlOrigin>();
-  doc.origin->file = path;
   if (!std::filesystem::is_regular_file(path)) {
     throw ConfigError(path + ": scenario file does not exist or is not a file");
   }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(path + ": cannot read scenario file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return ScenarioDocumentFromText(text.str(), path, overrides);
+}
+
+ScenarioDocument ScenarioDocumentFromText(const std::string& text, const std::string& label,
+                                          const std::vector<std::string>& overrides) {
+  ScenarioDocument doc;
+  doc.origin = std::make_shared<YamlOrigin>();
+  doc.origin->file = label;
   try {
-    doc.root = YAML::LoadFile(path);
+    doc.root = YAML::Load(text);
   } catch (const YAML::ParserException& error) {
-    throw ConfigError(path + ":" + std::to_string(error.mark.line + 1) + ":" + std::to_string(error.mark.column + 1) +
+    throw ConfigError(label + ":" + std::to_string(error.mark.line + 1) + ":" + std::to_string(error.mark.column + 1) +
                       ": YAML syntax error: " + error.msg);
-  } catch (const YAML::BadFile&) {
-    throw ConfigError(path + ": cannot read scenario file");
   }
   if (!doc.root.IsDefined() || doc.root.IsNull()) doc.root = YAML::Node(YAML::NodeType::Map);
+  if (!doc.root.IsMap()) throw ConfigError(label + ": a scenario must be a mapping of keys, e.g. 'duration: 5'");
   for (const auto& assignment : overrides) ApplyOverride(&doc, assignment);
   return doc;
 }

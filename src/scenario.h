@@ -63,6 +63,10 @@ struct ScenarioDocument {
 // column), then applies each "key=value" override (dotted key, YAML value).
 ScenarioDocument LoadScenarioDocument(const std::string& path, const std::vector<std::string>& overrides);
 
+// The same from text in memory; `label` names it in errors (the fuzz target uses this).
+ScenarioDocument ScenarioDocumentFromText(const std::string& text, const std::string& label,
+                                          const std::vector<std::string>& overrides);
+
 // Applies one "dotted.key=value" override to `doc`. Throws ConfigError for bad syntax.
 void ApplyOverride(ScenarioDocument* doc, const std::string& assignment);
 

@@ -3,7 +3,7 @@ include(GoogleTest)
 # One test executable per source folder, mirroring the layout.
 function(ppcbed_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE ppcbed_cli GTest::gtest_main nlohmann_json::nlohmann_json)
+  target_link_libraries(${name} PRIVATE ppcbed_cli ppcbed_fuzz_input GTest::gtest_main nlohmann_json::nlohmann_json)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     PPCBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -19,6 +19,7 @@ ppcbed_test(core_tests
   src/simulation_test.cc
   src/yaml_section_test.cc
   src/continuous_integrators_test.cc
+  src/scenario_fuzz_regressions_test.cc
   src/scenario_test.cc
 )
 ppcbed_test(controllers_tests
