@@ -35,5 +35,6 @@ ppcbed_test(cli_tests
   cli/paper_msd_test.cc
   cli/cross_engine_test.cc
   cli/paper_claims_test.cc
+  cli/run_failures_test.cc
 )
 add_dependencies(cli_tests ppcbed)

@@ -1,0 +1,163 @@
+// Every way a run can end badly, as a user meets it through `ppcbed run`: the exit code, the
+// summary that says how it ended, and the rows computed up to then.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include "test_support.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using ppcbed::testing::SourcePath;
+
+fs::path Out(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("ppcbed_fail_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  return dir;
+}
+
+struct Result {
+  int code;
+  std::string output;
+};
+
+Result Ppcbed(const std::string& args) {
+  const std::string command = std::string(PPCBED_EXECUTABLE) + " " + args + " 2>&1";
+  Result r{0, ""};
+  FILE* pipe = popen(command.c_str(), "r");
+  char buffer[4096];
+  size_t n;
+  while ((n = fread(buffer, 1, sizeof(buffer), pipe)) > 0) r.output.append(buffer, n);
+  const int status = pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+nlohmann::json Summary(const fs::path& dir) {
+  std::ifstream in(dir / "summary.json");
+  return nlohmann::json::parse(in);
+}
+
+long TraceRows(const fs::path& dir) {
+  std::ifstream in(dir / "trace.csv");
+  long lines = 0;
+  for (std::string line; std::getline(in, line);) ++lines;
+  return lines - 1;
+}
+
+void ExpectNoPartialFiles(const fs::path& dir) {
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    EXPECT_NE(entry.path().extension(), ".partial") << "left half-written: " << entry.path();
+  }
+}
+
+TEST(RunFailuresTest, FunnelViolationExitsWith3AndKeepsEveryRow) {
+  const fs::path out = Out("violated");
+  const Result r = Ppcbed("run " + SourcePath("scenarios/paper/e3_sappc.yaml") + " --out " + out.string() +
+                          " --set controller.saturation=false");
+  EXPECT_EQ(r.code, 3) << r.output;
+  const nlohmann::json s = Summary(out);
+  EXPECT_EQ(s["status"], "violated");
+  EXPECT_EQ(s["failure"]["signal"], "e");
+  EXPECT_NEAR(s["failure"]["time"].get<double>(), 0.669, 0.002);
+  EXPECT_EQ(TraceRows(out), s["control_updates"].get<long>()) << "rows up to the violation are flushed";
+  EXPECT_EQ(TraceRows(out), 669);
+  ExpectNoPartialFiles(out);
+}
+
+TEST(RunFailuresTest, MujocoRejectingTheStateIsDivergenceWithItsWarning) {
+  const fs::path out = Out("diverged");
+  const Result r = Ppcbed("run " + SourcePath("scenarios/msd_pd.yaml") + " --out " + out.string() +
+                          " --set initial.x2=1e11 --set outputs.divergence_limit=1e300");
+  EXPECT_EQ(r.code, 4) << r.output;
+  const nlohmann::json s = Summary(out);
+  EXPECT_EQ(s["status"], "diverged");
+  EXPECT_NE(s["reason"].get<std::string>().find("MuJoCo rejected the state"), std::string::npos) << s["reason"];
+  ASSERT_FALSE(s["warnings"].empty()) << "MuJoCo's warning is surfaced in the summary";
+  EXPECT_NE(s["warnings"][0].get<std::string>().find("QVEL"), std::string::npos) << s["warnings"][0];
+  EXPECT_NE(r.output.find("MuJoCo warning"), std::string::npos) << r.output;
+}
+
+TEST(RunFailuresTest, StateBeyondTheDivergenceLimitExitsWith4) {
+  const fs::path out = Out("limit");
+  const Result r = Ppcbed("run " + SourcePath("scenarios/msd_pd.yaml") + " --out " + out.string() +
+                          " --set outputs.divergence_limit=0.5");
+  EXPECT_EQ(r.code, 4) << r.output;
+  const nlohmann::json s = Summary(out);
+  EXPECT_EQ(s["failure"]["signal"], "x1");
+  EXPECT_EQ(s["failure"]["time"], 0.0);
+}
+
+TEST(RunFailuresTest, SigintEndsTheRunAsInterruptedWithItsFilesWritten) {
+  const fs::path out = Out("sigint");
+  const std::string scenario = SourcePath("scenarios/paper/e3_sappc.yaml");
+  const std::string out_text = out.string();
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    freopen("/dev/null", "w", stdout);
+    execl(PPCBED_EXECUTABLE, PPCBED_EXECUTABLE, "run", scenario.c_str(), "--out", out_text.c_str(), "--set",
+          "duration=100000", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // Wait until the run has started writing, then interrupt it.
+  for (int i = 0; i < 200 && !fs::exists(out / "trace.csv.partial"); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  kill(child, SIGINT);
+  int status = 0;
+  waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  const nlohmann::json s = Summary(out);
+  EXPECT_EQ(s["status"], "interrupted");
+  EXPECT_GT(s["control_updates"].get<long>(), 0);
+  EXPECT_LT(s["end_time"].get<double>(), 100000.0);
+  EXPECT_EQ(TraceRows(out), s["control_updates"].get<long>());
+  ExpectNoPartialFiles(out);
+}
+
+TEST(RunFailuresTest, UnwritableOutputFolderIsNamed) {
+  const Result r = Ppcbed("run " + SourcePath("scenarios/msd_pd.yaml") + " --out /proc/ppcbed_cannot_write_here");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("/proc/ppcbed_cannot_write_here"), std::string::npos) << r.output;
+}
+
+TEST(RunFailuresTest, BadModelFileIsNamedThroughTheScenario) {
+  const fs::path dir = Out("badxml");
+  fs::create_directories(dir);
+  std::ofstream(dir / "broken.xml") << "<mujoco><worldbody><body>";
+  const Result r = Ppcbed("run " + SourcePath("scenarios/msd_pd.yaml") + " --out " + (dir / "out").string() +
+                          " --set model=" + (dir / "broken.xml").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("broken.xml"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("--set model"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "out" / "summary.json")) << "nothing written for a run that never started";
+}
+
+TEST(RunFailuresTest, BadGammaIsNamedWithItsKey) {
+  const Result r = Ppcbed("run " + SourcePath("scenarios/paper/e3_sappc.yaml") + " --out " + Out("gamma").string() +
+                          " --set 'controller.gamma=[[1, 0], [0, -2]]'");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("--set controller.gamma: controller.gamma: must be positive definite (smallest eigenvalue -2)"),
+            std::string::npos)
+      << r.output;
+}
+
+TEST(RunFailuresTest, UnknownFlagIsAUsageError) {
+  const Result r = Ppcbed("run " + SourcePath("scenarios/msd_pd.yaml") + " --out x --frobnicate");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("frobnicate"), std::string::npos) << r.output;
+}
+
+}  // namespace
