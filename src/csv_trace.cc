@@ -46,7 +46,11 @@ void CsvTraceWriter::Row(const std::vector<double>& values) {
     }
   }
   *p++ = '\n';
-  std::fwrite(line_.data(), 1, static_cast<size_t>(p - line_.data()), file_);
+  const size_t size = static_cast<size_t>(p - line_.data());
+  if (std::fwrite(line_.data(), 1, size, file_) != size) {
+    // Stop the run now rather than simulate on into a full disk; the rows so far stay in .partial.
+    throw std::runtime_error("writing '" + partial_ + "' failed (disk full?): rows so far kept under that name");
+  }
 }
 
 void CsvTraceWriter::Close() {

@@ -20,6 +20,7 @@ class CsvTraceWriter final : public TraceSink {
   CsvTraceWriter& operator=(const CsvTraceWriter&) = delete;
 
   void Begin(const std::vector<std::string>& columns) override;
+  // Throws std::runtime_error as soon as a write fails (disk full), ending the run.
   void Row(const std::vector<double>& values) override;
   // Flushes, closes and renames into place. Throws std::runtime_error on a write error
   // (disk full): the partial file is kept under its .partial name.

@@ -189,12 +189,15 @@ Scenario ParseScenario(YamlSection& root) {
   }
   if (root.Has("ode") || s.engine == "ode") s.ode = ParseOde(root.Section("ode", true));
 
-  YamlSection plant = root.Section("plant");
-  s.plant.joint = plant.String("joint", s.plant.joint);
-  s.plant.actuator = plant.String("actuator", s.plant.actuator);
-  s.plant.reference_body = plant.String("reference_body", s.plant.reference_body);
-  if (plant.Has("input_limit")) s.input_limit = plant.Double("input_limit");
-  plant.RejectUnknownKeys();
+  // The MuJoCo binding: read (defaults resolved) only where it can apply.
+  if (s.engine == "mujoco" || root.Has("plant")) {
+    YamlSection plant = root.Section("plant");
+    s.plant.joint = plant.String("joint", s.plant.joint);
+    s.plant.actuator = plant.String("actuator", s.plant.actuator);
+    s.plant.reference_body = plant.String("reference_body", s.plant.reference_body);
+    if (plant.Has("input_limit")) s.input_limit = plant.Double("input_limit");
+    plant.RejectUnknownKeys();
+  }
 
   YamlSection initial = root.Section("initial");
   s.x1 = initial.Double("x1", 0.0);
@@ -204,10 +207,12 @@ Scenario ParseScenario(YamlSection& root) {
   s.duration = root.Double("duration");
 
   s.physics_given = root.Has("physics");
-  YamlSection physics = root.Section("physics");
-  if (physics.Has("timestep")) s.timestep = physics.Double("timestep");
-  if (physics.Has("integrator")) s.integrator = physics.String("integrator", std::nullopt, {"Euler", "RK4", "implicit"});
-  physics.RejectUnknownKeys();
+  if (s.engine == "mujoco" || s.physics_given) {
+    YamlSection physics = root.Section("physics");
+    if (physics.Has("timestep")) s.timestep = physics.Double("timestep");
+    if (physics.Has("integrator")) s.integrator = physics.String("integrator", std::nullopt, {"Euler", "RK4", "implicit"});
+    physics.RejectUnknownKeys();
+  }
 
   if (root.Has("control_period")) s.control_period = root.Double("control_period");
   s.reference = ParseSignal(root.Section("reference"), "constant");

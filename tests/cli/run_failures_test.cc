@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -158,6 +159,47 @@ TEST(RunFailuresTest, UnknownFlagIsAUsageError) {
   const Result r = Ppcbed("run " + SourcePath("scenarios/msd_pd.yaml") + " --out x --frobnicate");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("frobnicate"), std::string::npos) << r.output;
+}
+
+}  // namespace
+
+namespace {
+
+// A full disk, simulated with RLIMIT_FSIZE (writes past 64 KiB fail with EFBIG): a clear error,
+// the partial trace kept under its .partial name, and no summary.json presented as complete.
+TEST(RunFailuresTest, FullDiskIsAClearErrorAndNoSummaryClaimsCompletion) {
+  const fs::path out = Out("full");
+  const std::string scenario = SourcePath("scenarios/paper/e3_sappc.yaml");
+  const std::string out_text = out.string();
+  int pipe_fds[2];
+  ASSERT_EQ(pipe(pipe_fds), 0);
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    dup2(pipe_fds[1], STDERR_FILENO);
+    close(pipe_fds[0]);
+    signal(SIGXFSZ, SIG_IGN);
+    const rlimit limit{64 * 1024, 64 * 1024};
+    setrlimit(RLIMIT_FSIZE, &limit);
+    freopen("/dev/null", "w", stdout);
+    execl(PPCBED_EXECUTABLE, PPCBED_EXECUTABLE, "run", scenario.c_str(), "--out", out_text.c_str(), "--set",
+          "duration=20", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  close(pipe_fds[1]);
+  std::string errors;
+  char buffer[4096];
+  ssize_t n;
+  while ((n = read(pipe_fds[0], buffer, sizeof(buffer))) > 0) errors.append(buffer, static_cast<size_t>(n));
+  close(pipe_fds[0]);
+  int status = 0;
+  waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 2) << errors;
+  EXPECT_NE(errors.find("disk full?"), std::string::npos) << errors;
+  EXPECT_FALSE(fs::exists(out / "summary.json"));
+  EXPECT_FALSE(fs::exists(out / "trace.csv"));
+  EXPECT_TRUE(fs::exists(out / "trace.csv.partial")) << "the rows that fit are kept";
 }
 
 }  // namespace
