@@ -132,8 +132,7 @@ class ClosedLoopRecorder {
       if (std::isfinite(P) && P > 0) m.max_e_over_P = std::max(m.max_e_over_P, std::abs(e) / P);
     }
     last_e_ = e;
-    m.final_signals.clear();
-    for (size_t i = 0; i < signal_names_.size(); ++i) m.final_signals.emplace_back(signal_names_[i], signals[i]);
+    last_signals_ = signals;  // named only in Finish: no string work per row
   }
 
   void End(RunStatus status, double t, const std::string& signal, double value, const std::string& reason) {
@@ -163,6 +162,8 @@ class ClosedLoopRecorder {
     }
     m.saturated_fraction = m.control_updates > 0 ? static_cast<double>(saturated_) / m.control_updates : 0.0;
     m.warnings = std::move(warnings);
+    m.final_signals.clear();
+    for (Eigen::Index i = 0; i < last_signals_.size(); ++i) m.final_signals.emplace_back(signal_names_[i], last_signals_[i]);
     return m;
   }
 
@@ -178,6 +179,7 @@ class ClosedLoopRecorder {
   long saturated_ = 0;
   double last_outside_band_ = -1.0;  // time of the last row with |e| > band
   double last_e_ = 0.0;
+  Eigen::VectorXd last_signals_;
   std::string bad_name_;
   double bad_value_ = 0.0;
 };
