@@ -1,6 +1,7 @@
 # ppcbed_cli: scenario → prepared run → outputs, and the subcommands. The executable is thin.
 add_library(ppcbed_cli
   commands.cc
+  model_cache.cc
   prepared_run.cc
   run_outputs.cc
   run_table.cc

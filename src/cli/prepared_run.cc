@@ -21,13 +21,6 @@ int StepsPerControl(double control_period, double timestep, YamlSection& root) {
   return static_cast<int>(steps);
 }
 
-void ApplyPhysicsOverrides(const Scenario& s, mjModel* m) {
-  if (s.timestep) m->opt.timestep = *s.timestep;
-  if (s.integrator == "Euler") m->opt.integrator = mjINT_EULER;
-  if (s.integrator == "RK4") m->opt.integrator = mjINT_RK4;
-  if (s.integrator == "implicit") m->opt.integrator = mjINT_IMPLICIT;
-}
-
 const char* IntegratorName(int integrator) {
   switch (integrator) {
     case mjINT_EULER: return "Euler";
@@ -38,14 +31,13 @@ const char* IntegratorName(int integrator) {
 }
 
 // Loads the model, applies the physics overrides and binds the plant; returns the control period.
-double BuildMujocoPlant(PreparedRun* run, YamlSection& root) {
+double BuildMujocoPlant(PreparedRun* run, YamlSection& root, ModelCache* cache) {
   const Scenario& s = run->scenario;
   try {
-    run->model = LoadModelFromFile(s.model);
+    run->model = cache != nullptr ? cache->Get(s) : SharedModel(LoadScenarioModel(s));
   } catch (const MujocoError& error) {
     root.Fail("model", error.what());
   }
-  ApplyPhysicsOverrides(s, run->model.get());
   const double timestep = run->model->opt.timestep;
   YamlSection physics = root.Section("physics");
   physics.Double("timestep", timestep);
@@ -84,14 +76,15 @@ double BuildOdePlant(PreparedRun* run, YamlSection& root) {
 
 }  // namespace
 
-PreparedRun PrepareRun(const std::string& scenario_file, const std::vector<std::string>& overrides) {
+PreparedRun PrepareRun(const std::string& scenario_file, const std::vector<std::string>& overrides,
+                       ModelCache* cache) {
   PreparedRun run;
   run.scenario_file = scenario_file;
   ScenarioDocument doc = LoadScenarioDocument(scenario_file, overrides);
   YamlSection root(doc.root, doc.origin, "");
   run.scenario = ParseScenario(root);
   const Scenario& s = run.scenario;
-  const double control_period = s.engine == "ode" ? BuildOdePlant(&run, root) : BuildMujocoPlant(&run, root);
+  const double control_period = s.engine == "ode" ? BuildOdePlant(&run, root) : BuildMujocoPlant(&run, root, cache);
 
   YamlSection controller = root.Section("controller", true);
   run.controller = MakeController(controller, run.plant->order());

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "controller.h"
+#include "model_cache.h"
 #include "mujoco_handles.h"
 #include "mujoco_plant.h"
 #include "scenario.h"
@@ -18,7 +19,7 @@ namespace ppcbed {
 struct PreparedRun {
   std::string scenario_file;
   Scenario scenario;
-  ModelPtr model;
+  SharedModel model;  // engine mujoco: the compiled model (shared within a sweep)
   std::unique_ptr<Plant> plant;
   OdePlant* ode_plant = nullptr;  // set for engine ode (owned by `plant`)
   std::unique_ptr<Controller> controller;
@@ -28,7 +29,9 @@ struct PreparedRun {
 };
 
 // Throws ConfigError (scenario problems, with file/key/line) or MujocoError (model problems).
-PreparedRun PrepareRun(const std::string& scenario_file, const std::vector<std::string>& overrides);
+// With a `cache`, runs of the same model and physics share one compiled mjModel.
+PreparedRun PrepareRun(const std::string& scenario_file, const std::vector<std::string>& overrides,
+                       ModelCache* cache = nullptr);
 
 // Runs the prepared closed loop with the engine and mode the scenario names (sampled loop, or
 // the continuous-time loop for `ode.continuous: true`).
