@@ -14,6 +14,7 @@ packages=(
   libgtest-dev             # tests (GoogleTest, gtest_discover_tests)
   libboost-dev             # Boost.Odeint for the reference ODE engine
   libsundials-dev          # CVODE (BDF) for stiff continuous-time runs
+  libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev  # heat-map PNGs (no Qt/VTK)
   clang libclang-rt-14-dev # libFuzzer for the scenario fuzz target (make fuzz)
 )
 

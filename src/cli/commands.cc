@@ -12,6 +12,7 @@
 #include "mujoco_error.h"
 #include "paper_command.h"
 #include "registry.h"
+#include "sweep_command.h"
 #include "run_outputs.h"
 #include "run_table.h"
 
@@ -92,6 +93,27 @@ int RunCli(int argc, char** argv) {
   paper->add_option("--out", paper_options.out_dir, "output folder (default runs/paper)");
   paper->add_option("--scenarios", paper_options.scenario_dir, "folder with e1_sappc.yaml … e4_gppc.yaml");
   paper->add_flag("--force", paper_options.force, "replace a paper run already in the output folder");
+  SweepOptions sweep_options;
+  CLI::App* sweep = app.add_subcommand("sweep", "run a scenario over a grid of keys in parallel: sweep.csv and heat maps");
+  sweep->add_option("scenario", sweep_options.scenario, "base scenario YAML file")->required();
+  sweep->add_option("--grid", sweep_options.grids, "axis: key=a:b:n (n values from a to b) or key=v1,v2,... (repeatable)")
+      ->required();
+  sweep->add_option("--set", sweep_options.sets, "override a key in every run (repeatable)");
+  sweep->add_option("--controllers", sweep_options.controllers,
+                    "controllers to compare, names or scenario files (comma-separated)")
+      ->delimiter(',');
+  sweep->add_option("--threads", sweep_options.threads, "worker threads (default: the core count)");
+  sweep->add_option("--shard", sweep_options.shard, "run slice i/N of the grid (for Slurm arrays, GNU parallel)");
+  sweep->add_flag("--resume", sweep_options.resume, "skip the grid points already in <out>/sweep.csv");
+  sweep->add_flag("--force", sweep_options.force, "replace a sweep already in the output folder");
+  sweep->add_option("--out", sweep_options.out_dir, "output folder")->required();
+  std::vector<std::string> merge_dirs;
+  std::string merge_out;
+  bool merge_force = false;
+  CLI::App* merge = app.add_subcommand("sweep-merge", "join the shards of a sweep, checking none is missing or duplicated");
+  merge->add_option("shards", merge_dirs, "shard output folders")->required();
+  merge->add_option("--out", merge_out, "output folder")->required();
+  merge->add_flag("--force", merge_force, "replace a sweep already in the output folder");
   std::vector<std::string> table_dirs;
   CLI::App* table = app.add_subcommand("table", "print a markdown table comparing finished runs");
   table->add_option("runs", table_dirs, "run folders (each with a summary.json)")->required();
@@ -105,6 +127,13 @@ int RunCli(int argc, char** argv) {
   try {
     if (run->parsed()) return CommandRun(scenario, sets, out, force);
     if (paper->parsed()) return RunPaper(paper_options);
+    if (sweep->parsed()) {
+      std::signal(SIGINT, OnStopSignal);
+      std::signal(SIGTERM, OnStopSignal);
+      sweep_options.stop = &stop_requested;
+      return RunSweep(sweep_options);
+    }
+    if (merge->parsed()) return MergeSweeps(merge_dirs, merge_out, merge_force);
     if (table->parsed()) {
       std::cout << RunTable(table_dirs);
       return 0;

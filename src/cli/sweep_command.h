@@ -1,0 +1,38 @@
+// `ppcbed sweep` and `ppcbed sweep-merge`: closed-loop runs over a grid of scenario keys, in
+// parallel, one row per run in sweep.csv, heat maps per controller and metric.
+//
+// Rows are written in grid order whatever the thread count, so sweep.csv is identical for any
+// --threads and, after sweep-merge, for any sharding. A run that violates its funnel or
+// diverges is a row like any other; a grid point whose scenario is invalid is a row with
+// status "invalid" and the message.
+#pragma once
+
+#include <atomic>
+#include <string>
+#include <vector>
+
+namespace ppcbed {
+
+struct SweepOptions {
+  std::string scenario;                 // base scenario file
+  std::vector<std::string> grids;       // "key=a:b:n" or "key=v1,v2,…"
+  std::vector<std::string> sets;        // --set overrides applied to every run
+  std::vector<std::string> controllers; // names or scenario files; empty: the scenario's own
+  int threads = 0;                      // 0: the core count
+  std::string shard = "1/1";
+  bool resume = false;                  // skip indices already in <out>/sweep.csv
+  bool force = false;                   // replace a finished sweep in <out>
+  bool progress = true;                 // progress bar on stderr (only when it is a terminal)
+  std::string out_dir;
+  const std::atomic<bool>* stop = nullptr;
+};
+
+// Exit code: 0 complete, 130 interrupted. Throws ConfigError / std::runtime_error for bad
+// input (the grid, the scenario at the first point, the output folder).
+int RunSweep(const SweepOptions& options);
+
+// Joins shard folders into `out_dir`: checks that they describe the same sweep and that no
+// index is missing or duplicated, writes sweep.csv, sweep.json and the heat maps.
+int MergeSweeps(const std::vector<std::string>& shard_dirs, const std::string& out_dir, bool force);
+
+}  // namespace ppcbed
