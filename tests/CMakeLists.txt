@@ -36,5 +36,8 @@ ppcbed_test(cli_tests
   cli/cross_engine_test.cc
   cli/paper_claims_test.cc
   cli/run_failures_test.cc
+  cli/sweep_test.cc
 )
 add_dependencies(cli_tests ppcbed)
+target_include_directories(cli_tests SYSTEM PRIVATE ${OPENCV_INCLUDE_DIR})
+target_link_libraries(cli_tests PRIVATE ${OPENCV_LIBRARIES})

@@ -1,0 +1,238 @@
+// Sweeps: grid syntax, identical results for any thread count and sharding, resume, bad
+// points as rows, heat maps checked on their pixels.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "config_error.h"
+#include "sweep_command.h"
+#include "sweep_grid.h"
+#include "test_support.h"
+
+namespace ppcbed {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::SourcePath;
+
+std::string Slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path Out(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("ppcbed_sweep_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  return dir;
+}
+
+// E2 (ODE, fast) over x1(0) with both controllers: 2 × 9 runs of 3 s.
+SweepOptions E2Sweep(const fs::path& out) {
+  SweepOptions o;
+  o.scenario = SourcePath("scenarios/paper/e2_gppc.yaml");
+  o.grids = {"initial.x1=1:9:9"};
+  o.sets = {"duration=3"};
+  o.controllers = {"sappc", "gppc"};
+  o.progress = false;
+  o.out_dir = out.string();
+  return o;
+}
+
+TEST(SweepGridTest, RangesListsAndShards) {
+  const GridAxis range = ParseGridAxis("initial.x1=-8:8:5");
+  EXPECT_EQ(range.key, "initial.x1");
+  EXPECT_EQ(range.values, (std::vector<std::string>{"-8", "-4", "0", "4", "8"}));
+  const GridAxis list = ParseGridAxis("controller.psi_form=rate,literal");
+  EXPECT_EQ(list.values, (std::vector<std::string>{"rate", "literal"}));
+  EXPECT_EQ(ParseGridAxis("duration=3:3:1").values, (std::vector<std::string>{"3"}));
+  EXPECT_THROW(ParseGridAxis("initial.x1=0:1:0"), ConfigError);
+  EXPECT_THROW(ParseGridAxis("initial.x1=0:1"), ConfigError);
+  EXPECT_THROW(ParseGridAxis("initial.x1"), ConfigError);
+  EXPECT_THROW(ParseGridAxis("initial.x1=1,,2"), ConfigError);
+  const SweepGrid grid({ParseGridAxis("a=1:3:3"), ParseGridAxis("b=x,y")}, 2);
+  EXPECT_EQ(grid.size(), 12);
+  const GridPoint p = grid.Point(7);  // controller 1, a index 0, b index 1
+  EXPECT_EQ(p.controller, 1);
+  EXPECT_EQ(p.coordinates, (std::vector<int>{0, 1}));
+  EXPECT_EQ(grid.Assignments(p), (std::vector<std::string>{"a=1", "b=y"}));
+  EXPECT_EQ(grid.ShardIndices(ParseShard("2/5")), (std::vector<long>{1, 6, 11}));
+  EXPECT_THROW(ParseShard("0/3"), ConfigError);
+  EXPECT_THROW(ParseShard("4/3"), ConfigError);
+}
+
+TEST(SweepTest, SameRowsForAnyThreadCountAndAnySharding) {
+  const fs::path one = Out("t1"), two = Out("t2"), merged = Out("merged");
+  SweepOptions o = E2Sweep(one);
+  o.threads = 1;
+  ASSERT_EQ(RunSweep(o), 0);
+  o = E2Sweep(two);
+  o.threads = 2;
+  ASSERT_EQ(RunSweep(o), 0);
+  const std::string reference = Slurp(one / "sweep.csv");
+  EXPECT_EQ(reference, Slurp(two / "sweep.csv"));
+  std::vector<std::string> shards;
+  for (int i = 1; i <= 3; ++i) {
+    const fs::path dir = Out("shard" + std::to_string(i));
+    o = E2Sweep(dir);
+    o.shard = std::to_string(i) + "/3";
+    ASSERT_EQ(RunSweep(o), 0);
+    shards.push_back(dir.string());
+  }
+  ASSERT_EQ(MergeSweeps(shards, merged.string(), false), 0);
+  EXPECT_EQ(reference, Slurp(merged / "sweep.csv"));
+  // 1 header + 18 rows; E2 from 5 m on: gppc lost (it violates), sappc kept.
+  std::istringstream lines(reference);
+  std::string line;
+  int rows = 0, gppc_violated = 0;
+  while (std::getline(lines, line)) {
+    ++rows;
+    if (line.find(",gppc,") != std::string::npos && line.find(",violated,") != std::string::npos) ++gppc_violated;
+  }
+  EXPECT_EQ(rows, 19);
+  EXPECT_EQ(gppc_violated, 5) << "x1(0) = 5…9";
+}
+
+TEST(SweepTest, MergeRefusesMissingAndDuplicatedShards) {
+  std::vector<std::string> shards;
+  for (int i = 1; i <= 2; ++i) {
+    const fs::path dir = Out("m" + std::to_string(i));
+    SweepOptions o = E2Sweep(dir);
+    o.shard = std::to_string(i) + "/3";
+    ASSERT_EQ(RunSweep(o), 0);
+    shards.push_back(dir.string());
+  }
+  try {
+    MergeSweeps(shards, Out("mmissing").string(), false);
+    FAIL();
+  } catch (const std::runtime_error& error) {
+    EXPECT_NE(std::string(error.what()).find("6 of 18 grid points are missing (first: index 2)"), std::string::npos)
+        << error.what();
+  }
+  try {
+    MergeSweeps({shards[0], shards[0]}, Out("mdup").string(), false);
+    FAIL();
+  } catch (const std::runtime_error& error) {
+    EXPECT_NE(std::string(error.what()).find("appears twice"), std::string::npos) << error.what();
+  }
+}
+
+TEST(SweepTest, ResumeSkipsFinishedRowsAndEndsIdentical) {
+  const fs::path full = Out("full"), partial = Out("partial");
+  ASSERT_EQ(RunSweep(E2Sweep(full)), 0);
+  // An interrupted sweep: the header and the first 7 rows survived.
+  fs::create_directories(partial);
+  std::istringstream lines(Slurp(full / "sweep.csv"));
+  std::ofstream cut(partial / "sweep.csv");
+  std::string line;
+  for (int i = 0; i < 8 && std::getline(lines, line); ++i) cut << line << "\n";
+  cut.close();
+  SweepOptions o = E2Sweep(partial);
+  EXPECT_THROW(RunSweep(o), std::runtime_error) << "no --resume: refuses to mix";
+  o.resume = true;
+  ASSERT_EQ(RunSweep(o), 0);
+  EXPECT_EQ(Slurp(full / "sweep.csv"), Slurp(partial / "sweep.csv"));
+  std::ifstream manifest(partial / "sweep.json");
+  EXPECT_EQ(nlohmann::json::parse(manifest)["runs_this_call"], 11);
+}
+
+TEST(SweepTest, InvalidGridPointIsARowWithItsMessage) {
+  const fs::path out = Out("invalid");
+  SweepOptions o = E2Sweep(out);
+  o.controllers = {"gppc"};
+  o.grids = {"controller.psi_inf=0.05,1.5"};
+  ASSERT_EQ(RunSweep(o), 0);
+  const std::string csv = Slurp(out / "sweep.csv");
+  EXPECT_NE(csv.find("1,gppc,1.5,invalid"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("controller.psi_inf: must lie in (0, 1) (got 1.5)"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("0,gppc,0.05,ok"), std::string::npos) << csv;
+}
+
+TEST(SweepTest, BadBaseScenarioOrKeyFailsBeforeAnyRun) {
+  SweepOptions o = E2Sweep(Out("badkey"));
+  o.grids = {"initial.x9=1:2:2"};
+  EXPECT_THROW(RunSweep(o), ConfigError);
+  EXPECT_FALSE(fs::exists(Out("badkey") / "sweep.csv"));
+}
+
+// The status map of E2 over x1(0) (one axis: a strip per controller). On its pixels: the
+// gppc panel's cell for x1(0) = 9 m is the violation colour, its cell for 1 m the ok colour.
+TEST(SweepTest, StatusHeatMapShowsTheViolationRegion) {
+  const fs::path out = Out("heat");
+  ASSERT_EQ(RunSweep(E2Sweep(out)), 0);
+  const cv::Mat image = cv::imread((out / "heatmap_status.png").string());
+  ASSERT_FALSE(image.empty());
+  // Layout of heat_map.cc: left margin 110, panel 420 px, gap 60, top 70, strip height 70.
+  const int y = 70 + 35;
+  auto pixel = [&](int panel, int cell) {
+    const int x = 110 + panel * (420 + 60) + (2 * cell + 1) * 420 / 18;
+    return image.at<cv::Vec3b>(y, x);
+  };
+  const cv::Vec3b ok(90, 170, 60), violated(40, 140, 245);
+  EXPECT_EQ(pixel(1, 0), ok) << "gppc at 1 m";
+  EXPECT_EQ(pixel(1, 8), violated) << "gppc at 9 m";
+  EXPECT_EQ(pixel(0, 4), ok) << "sappc at 5 m";
+  EXPECT_EQ(pixel(1, 4), violated) << "gppc at 5 m";
+  EXPECT_TRUE(fs::exists(out / "heatmap_settling_time.png"));
+}
+
+}  // namespace
+}  // namespace ppcbed
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <thread>
+
+namespace ppcbed {
+namespace {
+
+// Ctrl-C stops a sweep cleanly: exit 130, the manifest says interrupted, every finished row
+// is kept whole, and the same command with --resume would continue.
+TEST(SweepTest, SigintKeepsTheFinishedRows) {
+  const fs::path out = Out("sigint");
+  const std::string scenario = SourcePath("scenarios/paper/e3_sappc.yaml");
+  const std::string out_text = out.string();
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    freopen("/dev/null", "w", stdout);
+    execl(PPCBED_EXECUTABLE, PPCBED_EXECUTABLE, "sweep", scenario.c_str(), "--grid", "initial.x1=-1:1:400", "--set",
+          "duration=2", "--threads", "2", "--out", out_text.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  for (int i = 0; i < 300 && (!fs::exists(out / "sweep.csv") || fs::file_size(out / "sweep.csv") < 2000); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  kill(child, SIGINT);
+  int status = 0;
+  waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  std::ifstream manifest_in(out / "sweep.json");
+  const nlohmann::json manifest = nlohmann::json::parse(manifest_in);
+  EXPECT_EQ(manifest["status"], "interrupted");
+  const long rows = manifest["rows"];
+  EXPECT_GT(rows, 0);
+  EXPECT_LT(rows, 400);
+  std::istringstream lines(Slurp(out / "sweep.csv"));
+  std::string line;
+  std::getline(lines, line);
+  const size_t columns = std::count(line.begin(), line.end(), ',');
+  long counted = 0;
+  while (std::getline(lines, line)) {
+    EXPECT_EQ(static_cast<size_t>(std::count(line.begin(), line.end(), ',')), columns) << line;
+    ++counted;
+  }
+  EXPECT_EQ(counted, rows);
+}
+
+}  // namespace
+}  // namespace ppcbed
