@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <condition_variable>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -370,6 +371,8 @@ int RunSweep(const SweepOptions& options) {
   std::map<std::string, long> counts;
   std::mutex counts_mutex;
   std::exception_ptr failure;
+  std::condition_variable progress_changed;
+  int workers_done = 0;
   auto worker = [&] {
     try {
       for (size_t position = next++; position < todo.size(); position = next++) {
@@ -398,26 +401,37 @@ int RunSweep(const SweepOptions& options) {
           row = prefix + ",invalid,,,,,,,,,,," + CsvField(error.what());
         }
         writer.Put(position, row);
-        ++finished;
-        std::lock_guard<std::mutex> lock(counts_mutex);
-        ++counts[status];
+        {
+          std::lock_guard<std::mutex> lock(counts_mutex);
+          ++counts[status];
+          ++finished;
+        }
+        progress_changed.notify_one();
       }
     } catch (...) {
       std::lock_guard<std::mutex> lock(counts_mutex);
       if (!failure) failure = std::current_exception();
       interrupted = true;
     }
+    {
+      std::lock_guard<std::mutex> lock(counts_mutex);
+      ++workers_done;
+    }
+    progress_changed.notify_one();
   };
   int threads = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   threads = static_cast<int>(std::min<size_t>(static_cast<size_t>(threads), std::max<size_t>(1, todo.size())));
   std::vector<std::thread> pool;
   for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
   const bool show_progress = options.progress && isatty(STDERR_FILENO);
-  while (finished.load() < static_cast<long>(todo.size()) && !interrupted.load()) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));
-    if (show_progress) {
-      PrintProgress(finished.load(), static_cast<long>(todo.size()),
-                    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  {
+    std::unique_lock<std::mutex> lock(counts_mutex);
+    while (workers_done < threads) {
+      progress_changed.wait_for(lock, std::chrono::milliseconds(200));
+      if (show_progress) {
+        PrintProgress(finished.load(), static_cast<long>(todo.size()),
+                      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+      }
     }
   }
   for (auto& t : pool) t.join();
