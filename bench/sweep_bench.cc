@@ -63,6 +63,7 @@ int main(int argc, char** argv) {
   ppcbed::MujocoWarningRecorder recorder;
   long runs = 0;
   const std::string n_scale = quick ? "8" : "64";
+  Sweep("e3_sappc.yaml", {"initial.x1=-1:1:8"}, {"duration=1"}, {}, 2, "warmup", &runs);  // page cache, allocator
   for (const char* duration : {"5", "1"}) {
     const std::vector<std::string> sets = {std::string("duration=") + duration};
     const double one = Sweep("e3_sappc.yaml", {"initial.x1=-1:1:" + n_scale}, sets, {}, 1, "t1", &runs);

@@ -37,8 +37,11 @@ GridAxis ParseGridAxis(const std::string& spec) {
     }
     const long count = static_cast<long>(n);
     for (long i = 0; i < count; ++i) {
-      // Computed from i, not accumulated: both ends exact.
-      const double x = count == 1 ? a : (i == count - 1 ? b : a + (b - a) * static_cast<double>(i) / (count - 1));
+      // Computed from i, not accumulated, as one rounded quotient: both ends exact, and decimal
+      // grids land on their decimals (−8:8:81 gives 6.2, not 6.199999999999999).
+      const double x = count == 1 ? a
+                                  : (a * static_cast<double>(count - 1 - i) + b * static_cast<double>(i)) /
+                                        static_cast<double>(count - 1);
       axis.numbers.push_back(x);
       axis.values.push_back(FormatDouble(x));
     }

@@ -47,6 +47,14 @@ TEST(PaperClaimsTest, E2HasAStateOnlyTheProposedHandles) {
   EXPECT_NE(RunExperiment("e2_gppc", {"initial.x1=6"}).status, RunStatus::kOk);
 }
 
+// E2 over the plane of initial states (`ppcbed sweep`, 81 × 81 over [−8, 8]²): the proposed
+// controller keeps 730 states the baseline loses, but the baseline keeps 92 the proposed loses,
+// e.g. (6.4, −7.2): the proposed region is larger, not a superset.
+TEST(PaperClaimsTest, E2ProposedRegionIsLargerButNotASuperset) {
+  EXPECT_EQ(RunExperiment("e2_gppc", {"initial.x1=6.4", "initial.x2=-7.2"}).status, RunStatus::kOk);
+  EXPECT_EQ(RunExperiment("e2_sappc", {"initial.x1=6.4", "initial.x2=-7.2"}).status, RunStatus::kViolated);
+}
+
 // E2, "for the same initial error the proposed converges faster": from x1(0) = 1 m it settles
 // into Ψ∞ = 0.05 first (0.776 s against 0.804 s).
 TEST(PaperClaimsTest, E2ProposedSettlesFirstFromTheSameState) {

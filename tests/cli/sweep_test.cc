@@ -51,6 +51,7 @@ TEST(SweepGridTest, RangesListsAndShards) {
   const GridAxis list = ParseGridAxis("controller.psi_form=rate,literal");
   EXPECT_EQ(list.values, (std::vector<std::string>{"rate", "literal"}));
   EXPECT_EQ(ParseGridAxis("duration=3:3:1").values, (std::vector<std::string>{"3"}));
+  EXPECT_EQ(ParseGridAxis("x=-8:8:81").values[71], "6.2") << "decimal grids land on their decimals";
   EXPECT_THROW(ParseGridAxis("initial.x1=0:1:0"), ConfigError);
   EXPECT_THROW(ParseGridAxis("initial.x1=0:1"), ConfigError);
   EXPECT_THROW(ParseGridAxis("initial.x1"), ConfigError);
