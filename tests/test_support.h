@@ -1,15 +1,80 @@
-// Shared test helpers: a fixture that fails on any MuJoCo warning, and repository paths.
+// Shared test helpers: a fixture that fails on any MuJoCo warning, repository paths, and
+// running the built `ppcbed` as a user does.
 #pragma once
 
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <sstream>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "mujoco_error.h"
 
 namespace ppcbed::testing {
 
 inline std::string SourcePath(const std::string& relative) { return std::string(PPCBED_SOURCE_DIR) + "/" + relative; }
+
+// A fresh folder under the temp directory, unique to this test process.
+inline std::filesystem::path TempOut(const std::string& name) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("ppcbed_test_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  return dir;
+}
+
+inline std::string Slurp(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+struct CommandResult {
+  int code;
+  std::string output;  // stdout and stderr
+};
+
+// Runs `ppcbed <args>` through the shell.
+inline CommandResult RunPpcbed(const std::string& args) {
+  const std::string command = std::string(PPCBED_EXECUTABLE) + " " + args + " 2>&1";
+  CommandResult r{0, ""};
+  FILE* pipe = popen(command.c_str(), "r");
+  char buffer[4096];
+  size_t n;
+  while ((n = fread(buffer, 1, sizeof(buffer), pipe)) > 0) r.output.append(buffer, n);
+  const int status = pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+// Starts `ppcbed <args>`, waits until `started()` holds (at most 3 s), sends SIGINT and
+// returns the exit code (-1 if it did not exit normally).
+inline int InterruptPpcbed(const std::vector<std::string>& args, const std::function<bool()>& started) {
+  const pid_t child = fork();
+  if (child < 0) return -2;
+  if (child == 0) {
+    if (std::freopen("/dev/null", "w", stdout) == nullptr) _exit(126);
+    std::vector<char*> argv = {const_cast<char*>(PPCBED_EXECUTABLE)};
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(PPCBED_EXECUTABLE, argv.data());
+    _exit(127);
+  }
+  for (int i = 0; i < 300 && !started(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  kill(child, SIGINT);
+  int status = 0;
+  waitpid(child, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
 
 // Any MuJoCo warning raised during a test is a failure, as in MuJoCo's own test suite.
 class MujocoTest : public ::testing::Test {

@@ -12,29 +12,9 @@ namespace {
 
 namespace fs = std::filesystem;
 using ppcbed::testing::SourcePath;
-
-struct Result {
-  int code;
-  std::string output;
-};
-
-Result Ppcbed(const std::string& args) {
-  const std::string command = std::string(PPCBED_EXECUTABLE) + " " + args + " 2>&1";
-  Result r{0, ""};
-  FILE* pipe = popen(command.c_str(), "r");
-  char buffer[4096];
-  size_t n;
-  while ((n = fread(buffer, 1, sizeof(buffer), pipe)) > 0) r.output.append(buffer, n);
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-fs::path Out(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("ppcbed_cli_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  return dir;
-}
+using Result = ppcbed::testing::CommandResult;
+const auto Ppcbed = ppcbed::testing::RunPpcbed;
+fs::path Out(const std::string& name) { return ppcbed::testing::TempOut("cli_" + name); }
 
 TEST(PpcbedCliTest, RunWritesTheThreeFilesAndAParsableSummary) {
   const fs::path out = Out("run");

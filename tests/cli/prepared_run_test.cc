@@ -14,20 +14,9 @@ namespace ppcbed {
 namespace {
 
 using testing::SourcePath;
+using testing::Slurp;
 namespace fs = std::filesystem;
-
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-fs::path TempDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("ppcbed_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  return dir;
-}
+fs::path TempDir(const std::string& name) { return testing::TempOut("prepared_" + name); }
 
 std::string PrepareError(const std::vector<std::string>& sets) {
   try {

@@ -19,29 +19,9 @@ namespace {
 
 namespace fs = std::filesystem;
 using ppcbed::testing::SourcePath;
-
-fs::path Out(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("ppcbed_fail_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  return dir;
-}
-
-struct Result {
-  int code;
-  std::string output;
-};
-
-Result Ppcbed(const std::string& args) {
-  const std::string command = std::string(PPCBED_EXECUTABLE) + " " + args + " 2>&1";
-  Result r{0, ""};
-  FILE* pipe = popen(command.c_str(), "r");
-  char buffer[4096];
-  size_t n;
-  while ((n = fread(buffer, 1, sizeof(buffer), pipe)) > 0) r.output.append(buffer, n);
-  const int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using Result = ppcbed::testing::CommandResult;
+const auto Ppcbed = ppcbed::testing::RunPpcbed;
+fs::path Out(const std::string& name) { return ppcbed::testing::TempOut("fail_" + name); }
 
 nlohmann::json Summary(const fs::path& dir) {
   std::ifstream in(dir / "summary.json");
@@ -100,26 +80,14 @@ TEST(RunFailuresTest, StateBeyondTheDivergenceLimitExitsWith4) {
 
 TEST(RunFailuresTest, SigintEndsTheRunAsInterruptedWithItsFilesWritten) {
   const fs::path out = Out("sigint");
-  const std::string scenario = SourcePath("scenarios/paper/e3_sappc.yaml");
-  const std::string out_text = out.string();
-  const pid_t child = fork();
-  ASSERT_GE(child, 0);
-  if (child == 0) {
-    freopen("/dev/null", "w", stdout);
-    execl(PPCBED_EXECUTABLE, PPCBED_EXECUTABLE, "run", scenario.c_str(), "--out", out_text.c_str(), "--set",
-          "duration=100000", static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  // Wait until the run has started writing, then interrupt it.
-  for (int i = 0; i < 200 && !fs::exists(out / "trace.csv.partial"); ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  kill(child, SIGINT);
-  int status = 0;
-  waitpid(child, &status, 0);
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 130);
+  // Interrupt once the run has started writing its trace.
+  const int code = ppcbed::testing::InterruptPpcbed(
+      {"run", SourcePath("scenarios/paper/e3_sappc.yaml"), "--out", out.string(), "--set", "duration=100000"}, [&] {
+        if (!fs::exists(out / "trace.csv.partial")) return false;
+        std::this_thread::sleep_for(std::chrono::milliseconds(200));
+        return true;
+      });
+  EXPECT_EQ(code, 130);
   const nlohmann::json s = Summary(out);
   EXPECT_EQ(s["status"], "interrupted");
   EXPECT_GT(s["control_updates"].get<long>(), 0);

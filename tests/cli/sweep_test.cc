@@ -18,19 +18,8 @@ namespace {
 
 namespace fs = std::filesystem;
 using testing::SourcePath;
-
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-fs::path Out(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("ppcbed_sweep_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  return dir;
-}
+using testing::Slurp;
+fs::path Out(const std::string& name) { return testing::TempOut("sweep_" + name); }
 
 // E2 (ODE, fast) over x1(0) with both controllers: 2 × 9 runs of 3 s.
 SweepOptions E2Sweep(const fs::path& out) {
@@ -199,24 +188,11 @@ namespace {
 // is kept whole, and the same command with --resume would continue.
 TEST(SweepTest, SigintKeepsTheFinishedRows) {
   const fs::path out = Out("sigint");
-  const std::string scenario = SourcePath("scenarios/paper/e3_sappc.yaml");
-  const std::string out_text = out.string();
-  const pid_t child = fork();
-  ASSERT_GE(child, 0);
-  if (child == 0) {
-    freopen("/dev/null", "w", stdout);
-    execl(PPCBED_EXECUTABLE, PPCBED_EXECUTABLE, "sweep", scenario.c_str(), "--grid", "initial.x1=-1:1:400", "--set",
-          "duration=2", "--threads", "2", "--out", out_text.c_str(), static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  for (int i = 0; i < 300 && (!fs::exists(out / "sweep.csv") || fs::file_size(out / "sweep.csv") < 2000); ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  kill(child, SIGINT);
-  int status = 0;
-  waitpid(child, &status, 0);
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 130);
+  const int code = testing::InterruptPpcbed(
+      {"sweep", SourcePath("scenarios/paper/e3_sappc.yaml"), "--grid", "initial.x1=-1:1:400", "--set", "duration=2",
+       "--threads", "2", "--out", out.string()},
+      [&] { return fs::exists(out / "sweep.csv") && fs::file_size(out / "sweep.csv") > 2000; });
+  EXPECT_EQ(code, 130);
   std::ifstream manifest_in(out / "sweep.json");
   const nlohmann::json manifest = nlohmann::json::parse(manifest_in);
   EXPECT_EQ(manifest["status"], "interrupted");
