@@ -39,5 +39,5 @@ ppcbed_test(cli_tests
   cli/sweep_test.cc
 )
 add_dependencies(cli_tests ppcbed)
-target_include_directories(cli_tests SYSTEM PRIVATE ${OPENCV_INCLUDE_DIR})
+target_include_directories(cli_tests SYSTEM PRIVATE ${OPENCV_INCLUDE_DIR} ${PROJECT_SOURCE_DIR}/src/cli)
 target_link_libraries(cli_tests PRIVATE ${OPENCV_LIBRARIES})

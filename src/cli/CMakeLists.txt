@@ -5,6 +5,7 @@ add_library(ppcbed_cli
   model_cache.cc
   sweep_command.cc
   sweep_grid.cc
+  trace_plot.cc
   prepared_run.cc
   run_outputs.cc
   run_table.cc

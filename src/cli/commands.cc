@@ -13,6 +13,7 @@
 #include "paper_command.h"
 #include "registry.h"
 #include "sweep_command.h"
+#include "trace_plot.h"
 #include "run_outputs.h"
 #include "run_table.h"
 
@@ -114,6 +115,10 @@ int RunCli(int argc, char** argv) {
   merge->add_option("shards", merge_dirs, "shard output folders")->required();
   merge->add_option("--out", merge_out, "output folder")->required();
   merge->add_flag("--force", merge_force, "replace a sweep already in the output folder");
+  std::string plot_dir, plot_out;
+  CLI::App* plot = app.add_subcommand("plot", "plot a finished run: e(t) in its funnel, delta(t), v and u (PNG)");
+  plot->add_option("run", plot_dir, "run folder (with trace.csv and summary.json)")->required();
+  plot->add_option("--out", plot_out, "PNG file (default <run>/plot.png)");
   std::vector<std::string> table_dirs;
   CLI::App* table = app.add_subcommand("table", "print a markdown table comparing finished runs");
   table->add_option("runs", table_dirs, "run folders (each with a summary.json)")->required();
@@ -134,6 +139,12 @@ int RunCli(int argc, char** argv) {
       return RunSweep(sweep_options);
     }
     if (merge->parsed()) return MergeSweeps(merge_dirs, merge_out, merge_force);
+    if (plot->parsed()) {
+      const std::string png = plot_out.empty() ? (fs::path(plot_dir) / "plot.png").string() : plot_out;
+      PlotRun(plot_dir, png);
+      std::cout << png << "\n";
+      return 0;
+    }
     if (table->parsed()) {
       std::cout << RunTable(table_dirs);
       return 0;

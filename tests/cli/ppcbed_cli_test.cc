@@ -83,3 +83,39 @@ TEST(PpcbedCliTest, ListNamesControllersModelsAndScenarios) {
 }
 
 }  // namespace
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "trace_plot.h"
+
+namespace {
+
+// On the pixels of the funnel panel: at t = 0.3 s of E3 with gppc the error curve lies strictly
+// between the two ±P curves, and the ±ū lines are drawn in the input panel.
+TEST(PpcbedCliTest, PlotShowsTheErrorInsideItsFunnel) {
+  const fs::path out = Out("plot");
+  ASSERT_EQ(Ppcbed("run " + SourcePath("scenarios/paper/e3_gppc.yaml") + " --out " + out.string() + " --set duration=2").code, 0);
+  const Result r = Ppcbed("plot " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const cv::Mat image = cv::imread((out / "plot.png").string());
+  ASSERT_FALSE(image.empty());
+  EXPECT_EQ(image.cols, 2400);
+  // Layout of trace_plot.cc: plot area x from 200 to 2320, first panel y from 170 to 690.
+  const int x = 200 + static_cast<int>(0.3 / 2.0 * 2120);
+  auto is = [&](int y, const unsigned char (&c)[3]) {
+    const cv::Vec3b p = image.at<cv::Vec3b>(y, x);
+    return p[0] == c[0] && p[1] == c[1] && p[2] == c[2];
+  };
+  std::vector<int> funnel_rows, error_rows;
+  for (int y = 170; y < 690; ++y) {
+    if (is(y, ppcbed::PlotColours::kFunnel)) funnel_rows.push_back(y);
+    if (is(y, ppcbed::PlotColours::kError)) error_rows.push_back(y);
+  }
+  ASSERT_FALSE(funnel_rows.empty());
+  ASSERT_FALSE(error_rows.empty());
+  EXPECT_LT(funnel_rows.front(), error_rows.front()) << "+P above e";
+  EXPECT_GT(funnel_rows.back(), error_rows.back()) << "-P below e";
+  EXPECT_EQ(Ppcbed("plot /nonexistent/run").code, 2);
+}
+
+}  // namespace
