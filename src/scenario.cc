@@ -180,6 +180,7 @@ Scenario ParseScenario(YamlSection& root) {
   s.engine = root.String("engine", std::string("mujoco"), {"mujoco", "ode"});
   if (root.Has("model") || s.engine == "mujoco") {
     std::string model = root.String("model");
+    if (model.empty()) root.Fail("model", "must name an MJCF file (got an empty path)");
     const std::filesystem::path model_path(model);
     if (model_path.is_relative() && root.origin().overridden.count("model") == 0) {
       model = (std::filesystem::path(root.origin().file).parent_path() / model_path).lexically_normal().string();

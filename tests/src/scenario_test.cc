@@ -68,6 +68,9 @@ TEST_F(ScenarioFileTest, ErrorsNameFileKeyAndLine) {
   EXPECT_NE(ErrorOf("model: m.xml\nduration: 1\ndurration: 2\ncontroller: {name: pid}\n").find("did you mean 'duration'"),
             std::string::npos);
   EXPECT_NE(ErrorOf("model: m.xml\nduration: [1\n").find(": YAML syntax error"), std::string::npos);
+  // Found by the fuzzer (fuzz/regressions/empty_model_path): a tag with no value is an empty path.
+  EXPECT_NE(ErrorOf("model: !.xml\nduration: 2\ncontroller: {name: pid}\n").find(":1: model: must name an MJCF file"),
+            std::string::npos);
   EXPECT_NE(ErrorOf("model: m.xml\nduration: 1\nreference: {type: sinusoid, a: 1, omega: 1, value: 3}\ncontroller: {name: pid}\n")
                 .find("reference.value: unknown key"),
             std::string::npos);
