@@ -2,7 +2,9 @@
 BUILD ?= build
 JOBS ?= $(shell nproc)
 MAKEFLAGS += --no-print-directory
-FUZZ_SECONDS ?= 30
+FUZZ_SECONDS ?= 60
+FUZZ_RUNS ?= 60000
+FUZZ_SEED ?= 1
 
 .PHONY: deps build demo test fuzz sanitize clean
 
@@ -22,11 +24,12 @@ demo: build
 test: build fuzz sanitize
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
-# libFuzzer on the scenario and --set parsers, FUZZ_SECONDS long, from the corpus in the repo.
+# libFuzzer on the scenario and --set parsers from the corpus in the repo: FUZZ_RUNS inputs from
+# FUZZ_SEED (repeatable), at most FUZZ_SECONDS.
 fuzz: deps
 	@CC=clang CXX=clang++ cmake -S . -B build-fuzz -DPPCBED_FUZZ=ON -DBUILD_TESTING=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 	@cmake --build build-fuzz -j $(JOBS) --target scenario_fuzzer
-	@./scripts/fuzz.sh build-fuzz/fuzz/scenario_fuzzer $(FUZZ_SECONDS)
+	@./scripts/fuzz.sh build-fuzz/fuzz/scenario_fuzzer $(FUZZ_SECONDS) $(FUZZ_RUNS) $(FUZZ_SEED)
 
 # The whole suite built with AddressSanitizer and UndefinedBehaviorSanitizer; any report fails.
 sanitize: deps
