@@ -118,3 +118,27 @@ TEST(PaperMsdVariantsTest, WithoutSaturationHandlingE3LeavesTheFunnel) {
 
 }  // namespace
 }  // namespace ppcbed
+
+namespace ppcbed {
+namespace {
+
+// E3/E4, "a fixed δ small enough for the large initial error wastes convergence time; the
+// proposed adapts": from E3's 1.2 m error the proposed settles into Ψ∞ first (0.753 s against
+// 1.342 s with δ = 3); from E4's zero error both stay inside the band from t = 0, and the claim
+// shows as tighter tracking (IAE 0.0039 against 0.0084 m·s) with δ rising to 18.4.
+TEST(PaperMsdClaimsTest, ProposedConvergesFasterThanTheFixedDecayRate) {
+  for (const char* engine : {"engine=mujoco", "engine=ode"}) {
+    const RunMetrics e3_proposed = RunScenario("e3_sappc", {engine}).metrics;
+    const RunMetrics e3_fixed = RunScenario("e3_gppc", {engine}).metrics;
+    ASSERT_TRUE(e3_proposed.settling_time && e3_fixed.settling_time);
+    EXPECT_LT(*e3_proposed.settling_time, *e3_fixed.settling_time - 0.5) << engine;
+    const RunMetrics e4_proposed = RunScenario("e4_sappc", {engine}).metrics;
+    const RunMetrics e4_fixed = RunScenario("e4_gppc", {engine}).metrics;
+    EXPECT_EQ(*e4_proposed.settling_time, 0.0) << engine;
+    EXPECT_EQ(*e4_fixed.settling_time, 0.0) << engine;
+    EXPECT_LT(e4_proposed.iae, 0.6 * e4_fixed.iae) << engine;
+  }
+}
+
+}  // namespace
+}  // namespace ppcbed
