@@ -15,6 +15,13 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+# OpenCV from Debian's light component packages (libopencv-{core,imgproc,imgcodecs,videoio}-dev),
+# which ship no OpenCVConfig.cmake; libopencv-dev would pull Qt, VTK and MPI.
+find_path(OPENCV_INCLUDE_DIR opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)
+foreach(component core imgproc imgcodecs videoio)
+  find_library(OPENCV_${component}_LIBRARY opencv_${component} REQUIRED)
+  list(APPEND OPENCV_LIBRARIES ${OPENCV_${component}_LIBRARY})
+endforeach()
 
 set(PPCBED_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
 
@@ -33,6 +40,7 @@ include(CTest)
 
 add_subdirectory(src)
 add_subdirectory(controllers)
+add_subdirectory(render)
 add_subdirectory(src/cli)
 add_subdirectory(bench)
 add_subdirectory(fuzz)

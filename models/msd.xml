@@ -10,13 +10,17 @@
     <flag contact="disable"/>
   </option>
 
+  <!-- What the video frames: the track from the wall (x = -2) to the rail's end (x = 1.9). -->
+  <statistic center="0 0 0.25" extent="2.1"/>
+
   <visual>
-    <global offwidth="1280" offheight="720" azimuth="90" elevation="-15"/>
-    <quality offsamples="0"/>
+    <global offwidth="1280" offheight="720" azimuth="90" elevation="-12"/>
+    <quality offsamples="0" shadowsize="2048"/>
     <headlight ambient="0.35 0.35 0.35" diffuse="0.6 0.6 0.6"/>
   </visual>
 
   <asset>
+    <texture name="sky" type="skybox" builtin="gradient" rgb1="0.95 0.96 0.98" rgb2="0.75 0.8 0.87" width="64" height="64"/>
     <texture name="grid" type="2d" builtin="checker" rgb1="0.82 0.84 0.86" rgb2="0.72 0.74 0.77"
              width="256" height="256"/>
     <material name="floor" texture="grid" texrepeat="8 8"/>

@@ -15,6 +15,8 @@ packages=(
   libboost-dev             # Boost.Odeint for the reference ODE engine
   libsundials-dev          # CVODE (BDF) for stiff continuous-time runs
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev  # heat-map PNGs (no Qt/VTK)
+  libopencv-videoio-dev    # MP4 (H.264 through FFmpeg's libx264)
+  libosmesa6-dev           # off-screen OpenGL for MuJoCo's renderer (no display server)
   clang libclang-rt-14-dev # libFuzzer for the scenario fuzz target (make fuzz)
 )
 

@@ -82,6 +82,18 @@ OdePlantSpec OdeScenario::Spec(const SignalSpec& disturbance, double control_per
   return spec;
 }
 
+void VideoScenario::Validate() const {
+  auto check_size = [](int value, int largest, const char* key) {
+    if (value < 64 || value > largest || value % 2 != 0) {
+      throw ParameterError(key, "must be an even number of pixels from 64 to " + std::to_string(largest) + " (got " +
+                                    std::to_string(value) + "); H.264 with 4:2:0 chroma needs even sizes");
+    }
+  };
+  check_size(width, 7680, "video.width");
+  check_size(height, 4320, "video.height");
+  if (!(fps > 0 && fps <= 240)) throw ParameterError("video.fps", "must be in (0, 240] frames per second (got " + FormatDouble(fps) + ")");
+}
+
 void Scenario::Validate() const {
   if (engine != "mujoco" && engine != "ode") throw ParameterError("engine", "must be mujoco or ode (got '" + engine + "')");
   if (engine == "mujoco" && model.empty()) throw ParameterError("model", "is required for engine 'mujoco'");
@@ -104,6 +116,7 @@ void Scenario::Validate() const {
   if (input_limit) RequirePositive(*input_limit, "plant.input_limit");
   RequirePositive(settling_band, "outputs.settling_band");
   RequirePositive(divergence_limit, "outputs.divergence_limit");
+  video.Validate();
 }
 
 ScenarioDocument LoadScenarioDocument(const std::string& path, const std::vector<std::string>& overrides) {
@@ -223,6 +236,14 @@ Scenario ParseScenario(YamlSection& root) {
   s.settling_band = outputs.Double("settling_band", s.settling_band);
   s.divergence_limit = outputs.Double("divergence_limit", s.divergence_limit);
   outputs.RejectUnknownKeys();
+
+  YamlSection video = root.Section("video");
+  s.video.width = video.Int("width", s.video.width);
+  s.video.height = video.Int("height", s.video.height);
+  s.video.fps = video.Double("fps", s.video.fps);
+  s.video.camera = video.String("camera", s.video.camera);
+  s.video.shadows = video.Bool("shadows", s.video.shadows);
+  video.RejectUnknownKeys();
 
   // `controller:` is read by the controller registry; the caller rejects unknown keys.
   try {

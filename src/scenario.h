@@ -31,6 +31,18 @@ struct OdeScenario {
   OdePlantSpec Spec(const SignalSpec& disturbance, double control_period) const;
 };
 
+// The `video:` section: how `--video` renders the run (render/); checked for every run.
+struct VideoScenario {
+  int width = 1280;     // video.width [px]: even, 64..7680 (H.264 with 4:2:0 chroma needs even sizes)
+  int height = 720;     // video.height [px]: even, 64..4320
+  double fps = 30.0;    // video.fps: frames per simulated second, (0, 240]; frame i shows t = i/fps
+  std::string camera;   // video.camera: a camera of the model; "" frames the model's <statistic> extent
+  bool shadows = true;  // video.shadows: shadow mapping (the model's <quality shadowsize>)
+
+  // Throws ParameterError with the dotted key of the first bad value.
+  void Validate() const;
+};
+
 struct Scenario {
   std::string engine = "mujoco";      // engine: mujoco | ode
   std::string model;                  // model: MJCF path (relative paths: from the scenario's folder)
@@ -48,6 +60,7 @@ struct Scenario {
   SignalSpec disturbance;             // disturbance: d(t) [N]
   double settling_band = 0.01;        // outputs.settling_band [m]
   double divergence_limit = 1e6;      // outputs.divergence_limit: |x_i| beyond it = diverged
+  VideoScenario video;                // video: used by --video
 
   // Throws ParameterError with the dotted key of the first bad value.
   void Validate() const;

@@ -1,6 +1,7 @@
 # ppcbed_cli: scenario → prepared run → outputs, and the subcommands. The executable is thin.
 add_library(ppcbed_cli
   commands.cc
+  compare_command.cc
   heat_map.cc
   model_cache.cc
   sweep_command.cc
@@ -10,18 +11,11 @@ add_library(ppcbed_cli
   run_outputs.cc
   run_table.cc
   paper_command.cc
+  progress_bar.cc
 )
 target_include_directories(ppcbed_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-# OpenCV from Debian's light component packages (libopencv-{core,imgproc,imgcodecs}-dev), which
-# ship no OpenCVConfig.cmake; libopencv-dev would pull Qt, VTK and MPI.
-find_path(OPENCV_INCLUDE_DIR opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)
-foreach(component core imgproc imgcodecs)
-  find_library(OPENCV_${component}_LIBRARY opencv_${component} REQUIRED)
-  list(APPEND OPENCV_LIBRARIES ${OPENCV_${component}_LIBRARY})
-endforeach()
 target_include_directories(ppcbed_cli SYSTEM PRIVATE ${OPENCV_INCLUDE_DIR})
-target_link_libraries(ppcbed_cli PRIVATE ${OPENCV_LIBRARIES})
-target_link_libraries(ppcbed_cli PUBLIC ppcbed_core ppcbed_controllers PRIVATE nlohmann_json::nlohmann_json CLI11::CLI11)
+target_link_libraries(ppcbed_cli PUBLIC ppcbed_core ppcbed_controllers ppcbed_render PRIVATE nlohmann_json::nlohmann_json CLI11::CLI11)
 target_compile_definitions(ppcbed_cli PRIVATE PPCBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(ppcbed_cli PRIVATE ${PPCBED_WARNINGS})
 

@@ -8,10 +8,12 @@
 #include <iostream>
 #include <set>
 
+#include "compare_command.h"
 #include "config_error.h"
 #include "mujoco_error.h"
 #include "paper_command.h"
 #include "registry.h"
+#include "render_error.h"
 #include "sweep_command.h"
 #include "trace_plot.h"
 #include "run_outputs.h"
@@ -31,20 +33,40 @@ static_assert(std::atomic<bool>::is_always_lock_free, "signal handler needs a lo
 
 extern "C" void OnStopSignal(int) { stop_requested.store(true); }
 
-int CommandRun(const std::string& scenario, const std::vector<std::string>& sets, const std::string& out, bool force) {
-  PreparedRun run = PrepareRun(scenario, sets);
-  PrepareOutputFolder(out, force);
+void CatchStopSignals() {
   std::signal(SIGINT, OnStopSignal);
   std::signal(SIGTERM, OnStopSignal);
-  const RunReport report = ExecuteRun(run, out, &stop_requested);
+}
+
+int CommandRun(const std::string& scenario, std::vector<std::string> sets, const std::string& out, bool force,
+               const VideoFlags& video) {
+  if (video.video) {
+    for (auto& s : VideoOverrides(video)) sets.push_back(s);
+  }
+  std::vector<PreparedRun> runs;
+  runs.push_back(PrepareRun(scenario, sets));
+  PreparedRun& run = runs.front();
+  PrepareOutputFolder(out, force);
+  CatchStopSignals();
+  const fs::path dir(out);
+  VideoRequest request;
+  request.path = (dir / "video.mp4").string();
+  if (video.video) request.progress = RenderProgress();
+  std::optional<VideoResult> video_result;
+  const RunReport report = ExecuteRuns(runs, {out}, &stop_requested, video.video ? &request : nullptr, &video_result).front();
   const RunMetrics& m = report.metrics;
   std::cout << "ppcbed run: " << ToString(m.status) << " (" << run.controller_name << ", t = " << m.end_time << " s of "
             << run.options.duration << " s, " << m.control_updates << " control updates, " << report.wall_time_s
             << " s wall)\n";
   if (!m.reason.empty()) std::cout << "  " << m.reason << "\n";
-  const fs::path dir(out);
   std::cout << "  " << (dir / "trace.csv").string() << "\n  " << (dir / "summary.json").string() << "\n  "
             << (dir / "scenario.resolved.yaml").string() << "\n";
+  if (video_result) {
+    const std::string png = (dir / "plot.png").string();
+    PlotRun(out, png);
+    std::cout << "  " << video_result->path << " (" << video_result->frames << " frames, " << video_result->seconds
+              << " s to render" << (video_result->complete ? "" : ", stopped early") << ")\n  " << png << "\n";
+  }
   for (const auto& w : m.warnings) std::cout << "  MuJoCo warning: " << w << "\n";
   return ExitCodeFor(m.status);
 }
@@ -82,11 +104,26 @@ int RunCli(int argc, char** argv) {
   std::string scenario, out;
   std::vector<std::string> sets;
   bool force = false;
+  VideoFlags video;
+  auto add_video_flags = [](CLI::App* command, VideoFlags* flags) {
+    CLI::Option* on = command->add_flag("--video", flags->video, "also render video.mp4 (H.264) and plot.png");
+    command->add_option("--video-size", flags->size, "video frame WIDTHxHEIGHT, even (default: video.width/height, 1280x720)")
+        ->needs(on);
+    command->add_option("--fps", flags->fps, "video frames per simulated second (default: video.fps, 30)")->needs(on);
+  };
   CLI::App* run = app.add_subcommand("run", "run one scenario and write trace.csv, summary.json, scenario.resolved.yaml");
   run->add_option("scenario", scenario, "scenario YAML file")->required();
   run->add_option("--out", out, "output folder")->required();
   run->add_option("--set", sets, "override a scenario key: --set initial.x1=0.3 (repeatable)");
   run->add_flag("--force", force, "replace a run already in the output folder");
+  add_video_flags(run, &video);
+  CompareOptions compare_options;
+  CLI::App* compare = app.add_subcommand("compare", "run 2-3 scenarios side by side: compare.md, plots, and with --video one video");
+  compare->add_option("scenarios", compare_options.scenarios, "scenario YAML files")->required()->expected(2, 3);
+  compare->add_option("--out", compare_options.out_dir, "output folder (one subfolder per run)")->required();
+  compare->add_option("--set", compare_options.sets, "override a key in every scenario (repeatable)");
+  compare->add_flag("--force", compare_options.force, "replace a comparison already in the output folder");
+  add_video_flags(compare, &compare_options.video);
   app.add_subcommand("list", "list the controllers, models and scenarios ppcbed knows");
   PaperOptions paper_options;
   paper_options.scenario_dir = (fs::path(PPCBED_SOURCE_DIR) / "scenarios" / "paper").string();
@@ -130,11 +167,15 @@ int RunCli(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
   try {
-    if (run->parsed()) return CommandRun(scenario, sets, out, force);
+    if (run->parsed()) return CommandRun(scenario, sets, out, force, video);
+    if (compare->parsed()) {
+      CatchStopSignals();
+      compare_options.stop = &stop_requested;
+      return RunCompare(compare_options);
+    }
     if (paper->parsed()) return RunPaper(paper_options);
     if (sweep->parsed()) {
-      std::signal(SIGINT, OnStopSignal);
-      std::signal(SIGTERM, OnStopSignal);
+      CatchStopSignals();
       sweep_options.stop = &stop_requested;
       return RunSweep(sweep_options);
     }
@@ -155,6 +196,9 @@ int RunCli(int argc, char** argv) {
     return 2;
   } catch (const MujocoError& error) {
     std::cerr << "ppcbed: " << error.what() << "\n";
+    return 2;
+  } catch (const RenderError& error) {
+    std::cerr << "ppcbed: video: " << error.what() << "\n";
     return 2;
   } catch (const std::runtime_error& error) {
     std::cerr << "ppcbed: " << error.what() << "\n";

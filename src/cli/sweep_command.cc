@@ -1,7 +1,6 @@
 #include "sweep_command.h"
 
 #include <nlohmann/json.hpp>
-#include <unistd.h>
 
 #include <chrono>
 #include <condition_variable>
@@ -22,6 +21,7 @@
 #include "mujoco_error.h"
 #include "prepared_run.h"
 #include "registry.h"
+#include "progress_bar.h"
 #include "sweep_grid.h"
 
 namespace ppcbed {
@@ -279,16 +279,6 @@ std::vector<std::string> WriteHeatMaps(const fs::path& dir, const Json& grid_jso
   return written;
 }
 
-void PrintProgress(long done, long total, double elapsed) {
-  const double rate = elapsed > 0 ? done / elapsed : 0;
-  const double left = rate > 0 ? (total - done) / rate : 0;
-  const int width = 30;
-  const int filled = total > 0 ? static_cast<int>(width * done / total) : width;
-  std::fprintf(stderr, "\r[%s%s] %ld/%ld runs, %.0f runs/s, %.0f s left   ", std::string(filled, '#').c_str(),
-               std::string(width - filled, '.').c_str(), done, total, rate, left);
-  std::fflush(stderr);
-}
-
 }  // namespace
 
 int RunSweep(const SweepOptions& options) {
@@ -423,19 +413,15 @@ int RunSweep(const SweepOptions& options) {
   threads = static_cast<int>(std::min<size_t>(static_cast<size_t>(threads), std::max<size_t>(1, todo.size())));
   std::vector<std::thread> pool;
   for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
-  const bool show_progress = options.progress && isatty(STDERR_FILENO);
   {
+    ProgressBar progress("runs", options.progress);
     std::unique_lock<std::mutex> lock(counts_mutex);
     while (workers_done < threads) {
       progress_changed.wait_for(lock, std::chrono::milliseconds(200));
-      if (show_progress) {
-        PrintProgress(finished.load(), static_cast<long>(todo.size()),
-                      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-      }
+      progress.Update(finished.load(), static_cast<long>(todo.size()));
     }
   }
   for (auto& t : pool) t.join();
-  if (show_progress) std::fputc('\n', stderr);
   writer.FlushOutOfOrder();
   std::fclose(file);
   if (failure) std::rethrow_exception(failure);

@@ -5,17 +5,9 @@
 
 #include <string>
 
-namespace ppcbed {
+#include "plot_colours.h"
 
-// Colours of the series (BGR), fixed so that tests and readers can rely on them.
-struct PlotColours {
-  static constexpr unsigned char kError[3] = {180, 80, 20};     // e: blue
-  static constexpr unsigned char kFunnel[3] = {30, 30, 200};    // ±P: red
-  static constexpr unsigned char kIndex[3] = {40, 160, 240};    // ±p: orange
-  static constexpr unsigned char kDelta[3] = {60, 140, 40};     // δ: green
-  static constexpr unsigned char kCommand[3] = {150, 150, 150}; // v: grey
-  static constexpr unsigned char kApplied[3] = {180, 80, 20};   // u: blue
-};
+namespace ppcbed {
 
 // Writes `out_png` (2400 px wide, one 520 px panel per plot) from the run in `run_dir`. Throws std::runtime_error
 // naming a missing or unreadable file.

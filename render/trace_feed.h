@@ -1,0 +1,57 @@
+// The trace as the video sees it: the simulation thread appends rows (and forwards them to
+// the CSV writer), the render thread waits for the rows its next frame needs. Rendering thus
+// overlaps the simulation without slowing it: the simulation never waits for the renderer.
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <deque>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "simulation.h"
+
+namespace ppcbed {
+
+// The columns a video draws, from one trace row; NaN where the run has no such signal.
+struct VideoSample {
+  double t = 0, x1 = 0, x2 = 0, yd = 0, e = 0, v = 0, u = 0;
+  double P = NAN, p = NAN, delta = NAN;
+};
+
+class TraceFeed final : public TraceSink {
+ public:
+  // Rows are forwarded to `downstream` (may be null) before the feed keeps them.
+  explicit TraceFeed(TraceSink* downstream = nullptr) : downstream_(downstream) {}
+
+  void Begin(const std::vector<std::string>& columns) override;
+  void Row(const std::vector<double>& values) override;
+  // No more rows will come (the run ended, however it ended); `end_note` says how, for the
+  // last frames ("" for a run that finished). Wakes a waiting reader.
+  void Close(std::string end_note = "");
+
+  // Blocks until the feed holds a row with t ≥ `t`, or is closed, or `stop` is set; returns
+  // the number of rows held then.
+  size_t WaitUntil(double t, const std::atomic<bool>* stop = nullptr);
+  // Row i (< a count WaitUntil returned).
+  VideoSample At(size_t i) const;
+  size_t size() const;
+  bool closed() const;
+  std::string end_note() const;
+  bool has_funnel() const { return index_P_ >= 0; }
+  bool has_index() const { return index_p_ >= 0; }
+  bool has_delta() const { return index_delta_ >= 0; }
+
+ private:
+  TraceSink* downstream_;
+  int index_x2_ = -1, index_yd_ = -1, index_e_ = -1, index_v_ = -1, index_u_ = -1;
+  int index_P_ = -1, index_p_ = -1, index_delta_ = -1;
+  mutable std::mutex mutex_;
+  std::condition_variable changed_;
+  std::deque<VideoSample> rows_;
+  bool closed_ = false;
+  std::string end_note_;
+};
+
+}  // namespace ppcbed
