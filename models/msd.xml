@@ -14,13 +14,12 @@
   <statistic center="0 0 0.25" extent="2.1"/>
 
   <visual>
-    <global offwidth="1280" offheight="720" azimuth="90" elevation="-12"/>
+    <global offwidth="1280" offheight="720" azimuth="90" elevation="-12" fovy="25"/>
     <quality offsamples="0" shadowsize="2048"/>
     <headlight ambient="0.35 0.35 0.35" diffuse="0.6 0.6 0.6"/>
   </visual>
 
   <asset>
-    <texture name="sky" type="skybox" builtin="gradient" rgb1="0.95 0.96 0.98" rgb2="0.75 0.8 0.87" width="64" height="64"/>
     <texture name="grid" type="2d" builtin="checker" rgb1="0.82 0.84 0.86" rgb2="0.72 0.74 0.77"
              width="256" height="256"/>
     <material name="floor" texture="grid" texrepeat="8 8"/>
@@ -33,8 +32,10 @@
   <worldbody>
     <light pos="0 -2 3" dir="0 0.6 -1" directional="true"/>
     <geom name="floor" type="plane" size="3 1 0.05" material="floor"/>
+    <!-- A backdrop instead of a skybox: a textured skybox costs a third of a frame under llvmpipe. -->
+    <geom name="backdrop" type="box" pos="0 5 1" size="30 0.01 8" rgba="0.86 0.89 0.93 1"/>
     <geom name="rail" type="box" pos="0 0 0.02" size="1.9 0.03 0.02" rgba="0.45 0.45 0.5 1"/>
-    <geom name="wall" type="box" pos="-1.95 0 0.35" size="0.05 0.4 0.35" rgba="0.55 0.45 0.4 1"/>
+    <geom name="wall" type="box" pos="-1.95 0 0.25" size="0.05 0.25 0.25" rgba="0.55 0.45 0.4 1"/>
     <site name="spring_anchor" pos="-1.9 0 0.15" size="0.02"/>
 
     <body name="mass" pos="0 0 0.15">

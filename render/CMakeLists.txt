@@ -1,9 +1,10 @@
 # ppcbed_render: OSMesa off-screen rendering of runs (scene + MuJoCo figures) into H.264 MP4.
 # OSMesa only, never EGL: MuJoCo's GL loader would pick EGL first and fail without a display.
 add_library(ppcbed_render
-  envelope_figures.cc
+  envelope_plots.cc
   mp4_writer.cc
   osmesa_context.cc
+  plot_panel.cc
   scene_view.cc
   trace_feed.cc
   video_layout.cc

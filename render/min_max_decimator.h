@@ -1,7 +1,7 @@
-// Decimation of a streamed signal for MuJoCo's figures, which hold at most mjMAXLINEPNT
-// (1000) points a line: [t0, t1] is cut into fixed buckets, and each bucket keeps its
-// smallest and largest sample in time order, so spikes and saturation edges survive.
-// Samples arrive in time order; non-finite values are skipped (mjr_figure would skip them).
+// Decimation of a streamed signal for plotting: [t0, t1] is cut into fixed buckets (about
+// one a pixel), and each keeps its smallest and largest sample in time order, so spikes and
+// saturation edges survive and a frame draws the same number of points at any time.
+// Samples arrive in time order; non-finite values are skipped.
 #pragma once
 
 #include <algorithm>

@@ -1,5 +1,5 @@
 // Colours of the plotted series (BGR, as OpenCV stores pixels), shared by the static PNG
-// plots and the video's figures so that tests and readers can rely on them.
+// plots and the video's live plots so that tests and readers can rely on them.
 #pragma once
 
 namespace ppcbed {

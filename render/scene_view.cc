@@ -113,11 +113,6 @@ void SceneView::DrawScene(const mjrRect& viewport, const VideoSample& sample, co
   if (!status.empty()) mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, viewport, status.c_str(), nullptr, &context_);
 }
 
-void SceneView::DrawFigure(const mjrRect& viewport, mjvFigure* figure) {
-  Bind();
-  mjr_figure(viewport, figure, &context_);
-}
-
 void SceneView::ReadInto(const mjrRect& rect, cv::Mat* canvas) {
   Bind();
   cv::Mat rgb(rect.height, rect.width, CV_8UC3);

@@ -34,13 +34,12 @@ class SceneView {
   SceneView(const SceneView&) = delete;
   SceneView& operator=(const SceneView&) = delete;
 
-  // Binds this view's off-screen buffer; every Draw/Read below does it first.
+  // Binds this view's off-screen buffer; DrawScene and ReadInto do it first.
   void Bind();
   // The scene in `viewport` (GL pixels, origin bottom left), with `caption` top left and
   // `status` (if any) bottom left.
   void DrawScene(const mjrRect& viewport, const VideoSample& sample, const std::string& caption,
                  const std::string& status);
-  void DrawFigure(const mjrRect& viewport, mjvFigure* figure);
   // Fills `rect` of a top-down BGR `canvas` (canvas size) from the off-screen buffer.
   void ReadInto(const mjrRect& rect, cv::Mat* canvas);
 

@@ -1,22 +1,20 @@
 // Where things go in a video frame: one column per run (a run alone fills the frame; a
-// comparison puts two side by side), each column the 3D scene on top and its figures below
-// (funnel, δ when the controller adapts one, inputs), on one time axis. GL pixel rectangles,
-// origin bottom left.
+// comparison puts them side by side), each column the 3D scene on top and its plots below.
 #pragma once
 
 #include <mujoco/mujoco.h>
+#include <opencv2/core.hpp>
 
 #include <vector>
 
 namespace ppcbed {
 
 struct ColumnLayout {
-  mjrRect column;
-  mjrRect scene;
-  std::vector<mjrRect> figures;  // top to bottom
+  mjrRect scene;   // GL pixels, origin bottom left (where MuJoCo draws)
+  cv::Rect scene_image;  // the same in image pixels, origin top left
+  cv::Rect plots;  // image pixels
 };
 
-// `figure_counts[i]`: the figures of column i (2 or 3).
-std::vector<ColumnLayout> LayoutColumns(int width, int height, const std::vector<int>& figure_counts);
+std::vector<ColumnLayout> LayoutColumns(int width, int height, int columns);
 
 }  // namespace ppcbed

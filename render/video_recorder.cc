@@ -6,7 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "envelope_figures.h"
+#include "envelope_plots.h"
 #include "mp4_writer.h"
 #include "osmesa_context.h"
 #include "render_error.h"
@@ -19,7 +19,7 @@ namespace {
 
 // Per column: how far into its feed the video has read.
 struct Cursor {
-  size_t next = 0;        // next row to add to the figures
+  size_t next = 0;        // next row to add to the plots
   VideoSample current;    // the row the frame shows
   bool started = false;
   bool ended = false;     // the feed is closed and every row is drawn
@@ -45,14 +45,13 @@ VideoRecorder::VideoRecorder(const std::vector<VideoColumn>& columns, const Vide
   for (const auto& c : columns_) {
     if (c.model == nullptr) throw RenderError(path + ": no model to draw for '" + c.caption + "'");
     scenes_.push_back(std::make_unique<SceneView>(*c.model, c.model_label, c.binding, video_, video_.width, video_.height));
-    figures_.push_back(std::make_unique<EnvelopeFigures>(duration, c.input_limit, c.has_funnel, c.has_index, c.has_delta));
+    plots_.push_back(std::make_unique<EnvelopePlots>(duration, c.input_limit, c.has_funnel, c.has_index, c.has_delta));
   }
   writer_ = std::make_unique<Mp4Writer>(path, video_.width, video_.height, video_.fps);
 }
 
 VideoRecorder::~VideoRecorder() {
   // GL objects go before the context.
-  figures_.clear();
   scenes_.clear();
   writer_.reset();
   gl_.reset();
@@ -64,9 +63,9 @@ VideoResult VideoRecorder::Record(const std::vector<TraceFeed*>& feeds, const st
                                   const std::function<void(long, long)>& progress) {
   if (feeds.size() != columns_.size()) throw RenderError(path_ + ": one trace feed per video column");
   const auto start = std::chrono::steady_clock::now();
-  std::vector<int> figure_counts;
-  for (const auto& c : columns_) figure_counts.push_back(c.has_delta ? 3 : 2);
-  const std::vector<ColumnLayout> layout = LayoutColumns(video_.width, video_.height, figure_counts);
+  const std::vector<ColumnLayout> layout =
+      LayoutColumns(video_.width, video_.height, static_cast<int>(columns_.size()));
+  const double plot_scale = video_.height / 1600.0;  // text and lines follow the frame height
   std::vector<Cursor> cursors(columns_.size());
   VideoResult result;
   result.path = path_;
@@ -86,7 +85,7 @@ VideoResult VideoRecorder::Record(const std::vector<TraceFeed*>& feeds, const st
       while (cursor.next < available) {
         const VideoSample sample = feeds[c]->At(cursor.next);
         if (sample.t > t_tolerance) break;
-        figures_[c]->Add(sample);
+        plots_[c]->Add(sample);
         cursor.current = sample;
         cursor.started = true;
         ++cursor.next;
@@ -102,17 +101,15 @@ VideoResult VideoRecorder::Record(const std::vector<TraceFeed*>& feeds, const st
     // Every run ended before this frame (a violation, a divergence): the video ends with them.
     if (!any_running && frame > 0) break;
 
-    cv::Mat canvas(video_.height, video_.width, CV_8UC3);
+    cv::Mat canvas(video_.height, video_.width, CV_8UC3, cv::Scalar(255, 255, 255));
     for (size_t c = 0; c < columns_.size(); ++c) {
       const Cursor& cursor = cursors[c];
       if (!cursor.started) continue;  // a run without rows (failed at once) leaves its column blank
       SceneView& view = *scenes_[c];
       const std::string status = cursor.ended ? feeds[c]->end_note() : std::string();
       view.DrawScene(layout[c].scene, cursor.current, TimeCaption(columns_[c].caption, cursor.current.t), status);
-      figures_[c]->Update(cursor.current.t);
-      const std::vector<mjvFigure*> figures = figures_[c]->figures();
-      for (size_t f = 0; f < figures.size(); ++f) view.DrawFigure(layout[c].figures[f], figures[f]);
-      view.ReadInto(layout[c].column, &canvas);
+      view.ReadInto(layout[c].scene, &canvas);
+      plots_[c]->Draw(&canvas, layout[c].plots, cursor.current.t, plot_scale);
     }
     writer_->Write(std::move(canvas));
     if (progress) progress(frame + 1, planned_frames_);

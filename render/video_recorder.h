@@ -1,5 +1,5 @@
 // Records the video of one or more runs while they simulate: frame i shows simulated time
-// t_i = i/fps (the last trace row at or before it), the 3D scene and the figures drawn up to
+// t_i = i/fps (the last trace row at or before it), the 3D scene and the plots drawn up to
 // t_i with a cursor, runs side by side on one time axis. The render thread waits on each
 // run's TraceFeed, so it overlaps the simulations; frames are encoded on the writer's own
 // thread, so encoding overlaps rendering. The OpenGL context exists only inside a recorder.
@@ -21,7 +21,7 @@ namespace ppcbed {
 
 class OsMesaContext;
 class SceneView;
-class EnvelopeFigures;
+class EnvelopePlots;
 class Mp4Writer;
 
 // One run as its column of the video shows it.
@@ -68,7 +68,7 @@ class VideoRecorder {
   long planned_frames_ = 0;
   std::unique_ptr<OsMesaContext> gl_;
   std::vector<std::unique_ptr<SceneView>> scenes_;
-  std::vector<std::unique_ptr<EnvelopeFigures>> figures_;
+  std::vector<std::unique_ptr<EnvelopePlots>> plots_;
   std::unique_ptr<Mp4Writer> writer_;
 };
 

@@ -37,7 +37,7 @@ struct VideoScenario {
   int height = 720;     // video.height [px]: even, 64..4320
   double fps = 30.0;    // video.fps: frames per simulated second, (0, 240]; frame i shows t = i/fps
   std::string camera;   // video.camera: a camera of the model; "" frames the model's <statistic> extent
-  bool shadows = true;  // video.shadows: shadow mapping (the model's <quality shadowsize>)
+  bool shadows = false; // video.shadows: shadow mapping (the model's <quality shadowsize>); about 2× the scene's cost
 
   // Throws ParameterError with the dotted key of the first bad value.
   void Validate() const;

@@ -29,6 +29,11 @@ ppcbed_test(controllers_tests
   controllers/ppc_backstepping_test.cc
   controllers/theorem1_test.cc
 )
+ppcbed_test(render_tests
+  render/scene_view_test.cc
+  render/envelope_plots_test.cc
+  render/mp4_writer_test.cc
+)
 ppcbed_test(cli_tests
   cli/prepared_run_test.cc
   cli/ppcbed_cli_test.cc
@@ -37,6 +42,7 @@ ppcbed_test(cli_tests
   cli/paper_claims_test.cc
   cli/run_failures_test.cc
   cli/sweep_test.cc
+  cli/video_cli_test.cc
 )
 add_dependencies(cli_tests ppcbed)
 target_include_directories(cli_tests SYSTEM PRIVATE ${OPENCV_INCLUDE_DIR} ${PROJECT_SOURCE_DIR}/src/cli)

@@ -1,0 +1,194 @@
+// `ppcbed run --video` and `ppcbed compare --video` as a user runs them: playable H.264
+// files with the frames the scenario asks for, no GL context without --video, clear errors
+// for bad video settings, and a playable file of the frames so far after Ctrl-C.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <opencv2/videoio.hpp>
+
+#include <filesystem>
+
+#include "commands.h"
+#include "osmesa_context.h"
+#include "test_support.h"
+
+namespace ppcbed {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::RunPpcbed;
+using testing::Slurp;
+using testing::SourcePath;
+using testing::TempOut;
+
+nlohmann::json Summary(const fs::path& dir) { return nlohmann::json::parse(Slurp(dir / "summary.json")); }
+
+struct Decoded {
+  int frames = 0;
+  int width = 0, height = 0;
+  double fps = 0;
+  std::string fourcc;
+  cv::Mat last;
+};
+
+Decoded Decode(const fs::path& mp4) {
+  Decoded d;
+  cv::VideoCapture capture(mp4.string(), cv::CAP_FFMPEG);
+  if (!capture.isOpened()) return d;
+  const int code = static_cast<int>(capture.get(cv::CAP_PROP_FOURCC));
+  d.fourcc = {static_cast<char>(code & 255), static_cast<char>((code >> 8) & 255), static_cast<char>((code >> 16) & 255),
+              static_cast<char>((code >> 24) & 255)};
+  d.width = static_cast<int>(capture.get(cv::CAP_PROP_FRAME_WIDTH));
+  d.height = static_cast<int>(capture.get(cv::CAP_PROP_FRAME_HEIGHT));
+  d.fps = capture.get(cv::CAP_PROP_FPS);
+  cv::Mat frame;
+  while (capture.read(frame)) {
+    d.last = frame.clone();
+    ++d.frames;
+  }
+  return d;
+}
+
+std::string E3(const std::string& controller) { return SourcePath("scenarios/paper/e3_" + controller + ".yaml"); }
+
+TEST(VideoCliTest, RunWritesAnH264VideoOfTheWholeRunAndItsPlot) {
+  const fs::path out = TempOut("video_run");
+  const auto r = RunPpcbed("run " + E3("sappc") + " --set duration=1 --video --video-size 320x240 --fps 25 --out " +
+                           out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const Decoded d = Decode(out / "video.mp4");
+  EXPECT_EQ(d.fourcc, "avc1");
+  EXPECT_EQ(d.width, 320);
+  EXPECT_EQ(d.height, 240);
+  EXPECT_DOUBLE_EQ(d.fps, 25);
+  EXPECT_EQ(d.frames, 26);  // t = 0, 0.04, ..., 1.0: floor(1 · 25) + 1, 1.04 s at 25 fps
+  const nlohmann::json s = Summary(out);
+  EXPECT_EQ(s["video"]["frames"], 26);
+  EXPECT_EQ(s["video"]["planned_frames"], 26);
+  EXPECT_EQ(s["video"]["complete"], true);
+  EXPECT_EQ(s["video"]["file"], "video.mp4");
+  EXPECT_TRUE(fs::exists(out / "plot.png"));
+  EXPECT_FALSE(fs::exists(out / "video.partial.mp4"));
+  // The flags land in the resolved scenario, so the video can be made again exactly.
+  const std::string resolved = Slurp(out / "scenario.resolved.yaml");
+  EXPECT_NE(resolved.find("width: 320"), std::string::npos) << resolved;
+  EXPECT_NE(resolved.find("fps: 25"), std::string::npos) << resolved;
+  fs::remove_all(out);
+}
+
+TEST(VideoCliTest, NoGlContextWithoutVideo) {
+  const fs::path out = TempOut("video_no_gl");
+  const std::string scenario = E3("sappc");
+  auto run = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = {"ppcbed", "run", scenario, "--set", "duration=0.2", "--force", "--out", out.string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    return RunCli(static_cast<int>(argv.size()), argv.data());
+  };
+  const long before = OffscreenContextsCreated();
+  ASSERT_EQ(run({}), 0);
+  EXPECT_EQ(OffscreenContextsCreated(), before) << "a run without --video created a GL context";
+  ASSERT_EQ(run({"--video", "--video-size", "128x96"}), 0);
+  EXPECT_EQ(OffscreenContextsCreated(), before + 1) << "the counter must see the context a video makes";
+  fs::remove_all(out);
+}
+
+TEST(VideoCliTest, ReferenceEngineRunsGetTheSameVideo) {
+  const fs::path out = TempOut("video_ode");
+  const auto r = RunPpcbed("run " + E3("gppc") + " --set engine=ode --set duration=0.5 --video --video-size 320x180 --out " +
+                           out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(Decode(out / "video.mp4").frames, 16);
+  fs::remove_all(out);
+}
+
+TEST(VideoCliTest, CompareRendersBothRunsSideBySide) {
+  const fs::path out = TempOut("video_compare");
+  const auto r = RunPpcbed("compare " + E3("sappc") + " " + E3("gppc") +
+                           " --set duration=0.5 --video --video-size 640x360 --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* run : {"e3_sappc", "e3_gppc"}) {
+    EXPECT_EQ(Summary(out / run)["status"], "ok") << run;
+    EXPECT_TRUE(fs::exists(out / run / "trace.csv")) << run;
+    EXPECT_TRUE(fs::exists(out / run / "plot.png")) << run;
+  }
+  EXPECT_EQ(Summary(out / "e3_gppc")["controller"], "gppc");
+  const std::string table = Slurp(out / "compare.md");
+  EXPECT_NE(table.find("sappc"), std::string::npos);
+  EXPECT_NE(table.find("gppc"), std::string::npos);
+  const Decoded d = Decode(out / "video.mp4");
+  EXPECT_EQ(d.frames, 16);
+  ASSERT_EQ(d.width, 640);
+  // Two different runs: the columns differ (δ adapts in one, is fixed in the other).
+  const cv::Mat left = d.last(cv::Rect(0, 0, 320, 360)), right = d.last(cv::Rect(320, 0, 320, 360));
+  EXPECT_GT(cv::norm(left, right, cv::NORM_L1) / (320.0 * 360.0), 5.0);
+  // A second compare into the same folder is refused.
+  const auto again = RunPpcbed("compare " + E3("sappc") + " " + E3("gppc") + " --set duration=0.1 --out " + out.string());
+  EXPECT_EQ(again.code, 2);
+  EXPECT_NE(again.output.find("--force"), std::string::npos) << again.output;
+  fs::remove_all(out);
+}
+
+TEST(VideoCliTest, ViolatedRunHoldsItsLastFrameForASecond) {
+  const fs::path out = TempOut("video_violated");
+  const auto r = RunPpcbed("run " + E3("gppc") + " --set initial.x1=6 --video --video-size 320x180 --out " + out.string());
+  EXPECT_EQ(r.code, 3) << r.output;
+  const nlohmann::json s = Summary(out);
+  EXPECT_EQ(s["status"], "violated");
+  const double t_end = s["end_time"].get<double>();
+  const int frames = Decode(out / "video.mp4").frames;
+  EXPECT_EQ(frames, static_cast<int>(std::floor((t_end + 1.0) * 30)) + 1) << "end " << t_end;
+  EXPECT_EQ(s["video"]["frames"], frames);
+  fs::remove_all(out);
+}
+
+TEST(VideoCliTest, BadVideoSettingsAreNamed) {
+  const fs::path out = TempOut("video_bad");
+  const std::string run = "run " + E3("sappc") + " --out " + out.string() + " ";
+  struct Case {
+    std::string args, expected;
+  };
+  for (const Case& c : std::vector<Case>{
+           {"--video --video-size 1281x720", "video.width"},
+           {"--video --video-size 1280x721", "even"},
+           {"--set video.height=0", "video.height"},
+           {"--set video.fps=0", "video.fps"},
+           {"--video --video-size big", "WIDTHxHEIGHT"},
+           {"--fps 30", "--video"},
+           {"--video --set video.camera=overhead", "video.camera 'overhead'"},
+           {"--set video.size=3", "video.size"},
+       }) {
+    const auto r = RunPpcbed(run + c.args);
+    EXPECT_EQ(r.code, 2) << c.args << "\n" << r.output;
+    EXPECT_NE(r.output.find(c.expected), std::string::npos) << c.args << "\n" << r.output;
+    EXPECT_FALSE(fs::exists(out / "summary.json")) << c.args << ": nothing may run on bad input";
+  }
+  fs::remove_all(out);
+}
+
+TEST(VideoCliTest, InterruptDuringRenderLeavesAPlayableVideoOfTheFramesSoFar) {
+  const fs::path out = TempOut("video_interrupt");
+  // 30 s at 30 fps: 901 frames, several seconds of rendering; the simulation is done in 0.2 s.
+  const int code = ppcbed::testing::InterruptPpcbed(
+      {"run", E3("sappc"), "--set", "duration=30", "--video", "--video-size", "640x360", "--out", out.string()}, [&] {
+        if (!fs::exists(out / "video.partial.mp4")) return false;
+        std::this_thread::sleep_for(std::chrono::milliseconds(700));
+        return true;
+      });
+  EXPECT_EQ(code, 130);
+  const nlohmann::json s = Summary(out);
+  EXPECT_EQ(s["status"], "interrupted");
+  EXPECT_NE(s["reason"].get<std::string>().find("while rendering"), std::string::npos) << s["reason"];
+  EXPECT_EQ(s["video"]["complete"], false);
+  const Decoded d = Decode(out / "video.mp4");
+  EXPECT_GT(d.frames, 0);
+  EXPECT_LT(d.frames, 901);
+  EXPECT_EQ(d.frames, s["video"]["frames"].get<int>());
+  EXPECT_EQ(d.fourcc, "avc1");
+  EXPECT_FALSE(fs::exists(out / "video.partial.mp4"));
+  EXPECT_TRUE(fs::exists(out / "trace.csv"));
+  fs::remove_all(out);
+}
+
+}  // namespace
+}  // namespace ppcbed

@@ -1,0 +1,117 @@
+// The video's live plots, checked on the pixels: the funnel ±P and the error e are where
+// their values put them, nothing is drawn past the cursor, and P = ∞ is clipped to the axis.
+#include "envelope_plots.h"
+
+#include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+
+#include <cmath>
+
+#include "plot_colours.h"
+
+namespace ppcbed {
+namespace {
+
+constexpr double kEnd = 4.0;
+
+double FunnelP(double t) { return t == 0 ? INFINITY : 0.2 + 1.5 * std::exp(-t); }
+double Error(double t) { return 0.8 * std::exp(-2 * t) * std::cos(3 * t); }
+
+bool Near(const cv::Vec3b& p, const unsigned char (&bgr)[3], int tolerance = 40) {
+  return std::abs(p[0] - bgr[0]) + std::abs(p[1] - bgr[1]) + std::abs(p[2] - bgr[2]) < tolerance;
+}
+
+int RowOf(const EnvelopePlots::PanelFrame& f, double value) {
+  return f.plot.y + f.plot.height - static_cast<int>(std::lround((value - f.lo) / (f.hi - f.lo) * f.plot.height));
+}
+int ColumnOf(const EnvelopePlots::PanelFrame& f, double t) {
+  return f.plot.x + static_cast<int>(std::lround(t / kEnd * f.plot.width));
+}
+
+// Rows of column `c` within `f` (from `skip` rows below its top) whose pixel has colour `bgr`.
+std::vector<int> RowsWith(const cv::Mat& image, const EnvelopePlots::PanelFrame& f, int c,
+                          const unsigned char (&bgr)[3], int skip = 0) {
+  std::vector<int> rows;
+  for (int r = f.plot.y + skip; r < f.plot.y + f.plot.height; ++r) {
+    if (Near(image.at<cv::Vec3b>(r, c), bgr)) rows.push_back(r);
+  }
+  return rows;
+}
+
+class EnvelopePlotsTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    for (int k = 0; k <= 4000; ++k) {
+      const double t = k * 0.001;
+      if (t > now_) break;
+      VideoSample s;
+      s.t = t;
+      s.e = Error(t);
+      s.P = FunnelP(t);
+      s.v = 30 * std::sin(t);
+      s.u = std::clamp(s.v, -20.0, 20.0);
+      plots_.Add(s);
+    }
+    frames_ = plots_.Draw(&image_, {0, 0, 1280, 480}, now_, 0.45);
+  }
+  double now_ = 2.5;
+  EnvelopePlots plots_{kEnd, 20.0, true, false, false};
+  cv::Mat image_ = cv::Mat(480, 1280, CV_8UC3);
+  std::vector<EnvelopePlots::PanelFrame> frames_;
+};
+
+TEST_F(EnvelopePlotsTest, FunnelAndErrorSitWhereTheirValuesPutThem) {
+  ASSERT_EQ(frames_.size(), 2u);  // funnel and inputs (no δ)
+  const auto& funnel = frames_[0];
+  // Axis: ±NiceCeil(1.3 · max|e|) = ±NiceCeil(1.04) = ±2.
+  EXPECT_DOUBLE_EQ(funnel.hi, 2.0);
+  for (double t : {0.5, 1.0, 2.0}) {
+    const int c = ColumnOf(funnel, t);
+    for (double sign : {1.0, -1.0}) {
+      const int expected = RowOf(funnel, sign * FunnelP(t));
+      bool found = false;
+      for (int r : RowsWith(image_, funnel, c, PlotColours::kFunnel)) found = found || std::abs(r - expected) <= 2;
+      EXPECT_TRUE(found) << "no " << (sign > 0 ? "+P" : "-P") << " pixel near row " << expected << " at t = " << t;
+    }
+    const int expected_e = RowOf(funnel, Error(t));
+    bool found = false;
+    for (int r : RowsWith(image_, funnel, c, PlotColours::kError)) found = found || std::abs(r - expected_e) <= 2;
+    EXPECT_TRUE(found) << "no e pixel near row " << expected_e << " at t = " << t;
+  }
+}
+
+TEST_F(EnvelopePlotsTest, NothingIsDrawnPastTheCursor) {
+  for (const auto& frame : frames_) {
+    for (int c = ColumnOf(frame, now_) + 4; c < frame.plot.x + frame.plot.width - 2; c += 7) {
+      for (const auto* colour : {&PlotColours::kError, &PlotColours::kFunnel, &PlotColours::kApplied}) {
+        // Below the legend, whose line samples sit in the top right corner.
+        EXPECT_TRUE(RowsWith(image_, frame, c, *colour, 32).empty()) << "data drawn at column " << c << " past t_now";
+      }
+    }
+  }
+}
+
+TEST_F(EnvelopePlotsTest, InfiniteFunnelIsClippedToTheAxisAndInputsShowTheLimit) {
+  const auto& funnel = frames_[0];
+  // At t → 0, P = 1.7 and P(0) = ∞: the line starts at 1.7, never leaves the pane.
+  const int c = ColumnOf(funnel, 0.02);
+  EXPECT_FALSE(RowsWith(image_, funnel, c, PlotColours::kFunnel).empty());
+  // Inputs: ±1.5 ū axis, u saturated at ±20 N and the ±ū lines at ±20 N.
+  const auto& input = frames_[1];
+  EXPECT_DOUBLE_EQ(input.hi, 30.0);
+  const int saturated = ColumnOf(input, 1.5);  // v = 30 sin(1.5) = 29.9 > 20
+  bool found = false;
+  for (int r : RowsWith(image_, input, saturated, PlotColours::kApplied)) found = found || std::abs(r - RowOf(input, 20)) <= 2;
+  EXPECT_TRUE(found) << "u should sit on +20 N while v saturates";
+}
+
+TEST(NiceCeilTest, RoundsUpToOneTwoFourFive) {
+  EXPECT_DOUBLE_EQ(NiceCeil(1.04), 2.0);
+  EXPECT_DOUBLE_EQ(NiceCeil(2.0), 2.0);
+  EXPECT_DOUBLE_EQ(NiceCeil(3.1), 4.0);
+  EXPECT_DOUBLE_EQ(NiceCeil(4.5), 5.0);
+  EXPECT_DOUBLE_EQ(NiceCeil(0.0061), 0.01);
+}
+
+}  // namespace
+}  // namespace ppcbed
