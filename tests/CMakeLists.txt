@@ -1,5 +1,10 @@
 include(GoogleTest)
 
+# Under the sanitizers, Mesa's own small leaks are suppressed (and only those).
+if(PPCBED_SANITIZE)
+  set(PPCBED_TEST_ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_suppressions.txt:print_suppressions=0")
+endif()
+
 # One test executable per source folder, mirroring the layout.
 function(ppcbed_test name)
   add_executable(${name} ${ARGN})
@@ -9,7 +14,7 @@ function(ppcbed_test name)
     PPCBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     PPCBED_EXECUTABLE="$<TARGET_FILE:ppcbed>")
   target_compile_options(${name} PRIVATE ${PPCBED_WARNINGS})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES ENVIRONMENT "${PPCBED_TEST_ENVIRONMENT}")
 endfunction()
 
 ppcbed_test(core_tests
