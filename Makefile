@@ -6,7 +6,7 @@ FUZZ_SECONDS ?= 60
 FUZZ_RUNS ?= 60000
 FUZZ_SEED ?= 1
 
-.PHONY: deps build demo test fuzz sanitize clean
+.PHONY: deps build demo test fuzz sanitize bench clean
 
 deps:
 	@./scripts/install-deps.sh
@@ -36,6 +36,12 @@ sanitize: deps
 	@cmake -S . -B build-sanitize -DPPCBED_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 	@cmake --build build-sanitize -j $(JOBS)
 	@cd build-sanitize && ctest --output-on-failure -j $(JOBS)
+
+# The benchmarks (bench/), each measuring its ratios in one run; installs the video
+# benchmark's baseline (MuJoCo's record sample, Xvfb, ffmpeg) first.
+bench: build
+	@./scripts/install-deps.sh --bench
+	@for b in controller_bench stepping_bench sweep_bench video_bench; do echo "== $$b"; $(BUILD)/bench/$$b || exit 1; done
 
 clean:
 	rm -rf $(BUILD) build-fuzz build-sanitize

@@ -13,9 +13,15 @@ target_link_libraries(sweep_bench PRIVATE ppcbed_cli)
 target_compile_definitions(sweep_bench PRIVATE PPCBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(sweep_bench PRIVATE ${PPCBED_WARNINGS})
 
+add_executable(video_bench video_bench.cc)
+target_link_libraries(video_bench PRIVATE ppcbed_cli)
+target_compile_definitions(video_bench PRIVATE PPCBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_options(video_bench PRIVATE ${PPCBED_WARNINGS})
+
 if(BUILD_TESTING)
   # Runs the benchmark program once with few iterations: it must work, its times are not judged.
   add_test(NAME controller_bench_runs COMMAND controller_bench 200)
   add_test(NAME stepping_bench_runs COMMAND stepping_bench 0.05)
   add_test(NAME sweep_bench_runs COMMAND sweep_bench --quick)
+  add_test(NAME video_bench_runs COMMAND video_bench --quick)
 endif()

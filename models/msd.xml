@@ -22,7 +22,7 @@
   <asset>
     <texture name="grid" type="2d" builtin="checker" rgb1="0.82 0.84 0.86" rgb2="0.72 0.74 0.77"
              width="256" height="256"/>
-    <material name="floor" texture="grid" texrepeat="8 8"/>
+    <material name="floor" texture="grid" texrepeat="2 2" texuniform="true"/>
   </asset>
 
   <default>
@@ -31,7 +31,7 @@
 
   <worldbody>
     <light pos="0 -2 3" dir="0 0.6 -1" directional="true"/>
-    <geom name="floor" type="plane" size="3 1 0.05" material="floor"/>
+    <geom name="floor" type="plane" size="3 1.2 0.05" material="floor"/>
     <!-- A backdrop instead of a skybox: a textured skybox costs a third of a frame under llvmpipe. -->
     <geom name="backdrop" type="box" pos="0 5 1" size="30 0.01 8" rgba="0.86 0.89 0.93 1"/>
     <geom name="rail" type="box" pos="0 0 0.02" size="1.9 0.03 0.02" rgba="0.45 0.45 0.5 1"/>

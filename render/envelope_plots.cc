@@ -81,8 +81,9 @@ std::vector<EnvelopePlots::PanelFrame> EnvelopePlots::Draw(cv::Mat* canvas, cons
 
   // Error in its funnel.
   const double y = NiceCeil(1.3 * std::max(max_abs_e_, 1e-9));
-  std::string funnel_title = "tracking error e = x1 - yd [m]";
-  if (has_funnel_) funnel_title += "   (P clipped at +-" + PlotPanel::Label(y) + "; P(0) is infinite)";
+  // Titles stay short: a comparison column is 640 px wide.
+  std::string funnel_title = "error e = x1 - yd [m]";
+  if (has_funnel_) funnel_title += "   P clipped at +-" + PlotPanel::Label(y) + " (P(0) = inf)";
   frames.push_back({slots[slot], -y, y});
   PlotPanel funnel(canvas, slots[slot++], 0, t_end_, -y, y, funnel_title, scale, false, false);
   std::vector<std::pair<std::string, cv::Scalar>> legend = {{"e", Bgr(PlotColours::kError)}};
@@ -113,8 +114,8 @@ std::vector<EnvelopePlots::PanelFrame> EnvelopePlots::Draw(cv::Mat* canvas, cons
 
   const bool limited = std::isfinite(input_limit_);
   const double limit = limited ? 1.5 * input_limit_ : NiceCeil(1.2 * std::max(max_abs_v_, 1e-9));
-  std::string input_title = "commanded v and applied u [N]";
-  if (max_abs_v_ > limit) input_title += Format("   (|v| up to %.3g N, clipped)", max_abs_v_);
+  std::string input_title = "inputs v (commanded), u (applied) [N]";
+  if (max_abs_v_ > limit) input_title = Format("inputs v, u [N]   (|v| up to %.3g N, clipped)", max_abs_v_);
   frames.push_back({slots[slot], -limit, limit});
   PlotPanel input(canvas, slots[slot], 0, t_end_, -limit, limit, input_title, scale, false, true);
   std::vector<std::pair<std::string, cv::Scalar>> input_legend = {{"v", Bgr(PlotColours::kCommand)},

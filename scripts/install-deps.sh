@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages ppcbed builds and tests with. Idempotent: when every
 # package is already present it prints nothing and touches nothing.
+#   scripts/install-deps.sh           build and test
+#   scripts/install-deps.sh --bench   also the baseline of bench/video_bench (MuJoCo's record
+#                                     sample, Xvfb for it, ffmpeg)
 set -euo pipefail
 
 packages=(
@@ -19,6 +22,10 @@ packages=(
   libosmesa6-dev           # off-screen OpenGL for MuJoCo's renderer (no display server)
   clang libclang-rt-14-dev # libFuzzer for the scenario fuzz target (make fuzz)
 )
+
+if [ "${1:-}" = "--bench" ]; then
+  packages+=(libmujoco-samples xvfb xauth ffmpeg)
+fi
 
 missing=()
 for p in "${packages[@]}"; do
