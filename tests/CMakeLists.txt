@@ -38,6 +38,7 @@ ppcbed_test(render_tests
   render/scene_view_test.cc
   render/envelope_plots_test.cc
   render/mp4_writer_test.cc
+  render/video_recorder_test.cc
 )
 ppcbed_test(cli_tests
   cli/prepared_run_test.cc

@@ -54,6 +54,7 @@ int CommandRun(const std::string& scenario, std::vector<std::string> sets, const
   if (video.video) request.progress = RenderProgress();
   std::optional<VideoResult> video_result;
   const RunReport report = ExecuteRuns(runs, {out}, &stop_requested, video.video ? &request : nullptr, &video_result).front();
+  request.progress = nullptr;  // ends the progress bar's line before the report
   const RunMetrics& m = report.metrics;
   std::cout << "ppcbed run: " << ToString(m.status) << " (" << run.controller_name << ", t = " << m.end_time << " s of "
             << run.options.duration << " s, " << m.control_updates << " control updates, " << report.wall_time_s

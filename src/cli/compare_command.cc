@@ -74,6 +74,7 @@ int RunCompare(const CompareOptions& options) {
   std::optional<VideoResult> video;
   const std::vector<RunReport> reports =
       ExecuteRuns(runs, dirs, options.stop, options.video.video ? &request : nullptr, &video);
+  request.progress = nullptr;  // ends the progress bar's line before the report
 
   const std::string table = RunTable(dirs);
   WriteFileAtomically((out / "compare.md").string(), table);

@@ -52,6 +52,9 @@ std::string E3(const std::string& controller) { return SourcePath("scenarios/pap
 
 TEST(VideoCliTest, RunWritesAnH264VideoOfTheWholeRunAndItsPlot) {
   const fs::path out = TempOut("video_run");
+  // Off-screen means no display server: a DISPLAY that names none must not matter.
+  setenv("DISPLAY", ":77", 1);
+  setenv("CI", "true", 1);
   const auto r = RunPpcbed("run " + E3("sappc") + " --set duration=1 --video --video-size 320x240 --fps 25 --out " +
                            out.string());
   ASSERT_EQ(r.code, 0) << r.output;
@@ -139,6 +142,27 @@ TEST(VideoCliTest, ViolatedRunHoldsItsLastFrameForASecond) {
   const int frames = Decode(out / "video.mp4").frames;
   EXPECT_EQ(frames, static_cast<int>(std::floor((t_end + 1.0) * 30)) + 1) << "end " << t_end;
   EXPECT_EQ(s["video"]["frames"], frames);
+  fs::remove_all(out);
+}
+
+TEST(VideoCliTest, ProgressBarOnlyOnATerminal) {
+  const fs::path out = TempOut("video_progress");
+  // About 240 frames: a render of well over a second.
+  const std::string args = "run " + E3("sappc") + " --set duration=8 --video --video-size 640x360 --force --out " +
+                           out.string();
+  const auto piped = RunPpcbed(args);
+  ASSERT_EQ(piped.code, 0) << piped.output;
+  EXPECT_EQ(piped.output.find("frames/s"), std::string::npos) << "a progress bar in a pipe:\n" << piped.output;
+  // The same under a pseudo-terminal (util-linux `script`).
+  const std::string command = "script -qec '" + std::string(PPCBED_EXECUTABLE) + " " + args + "' /dev/null 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string output;
+  char buffer[4096];
+  for (size_t n; (n = fread(buffer, 1, sizeof(buffer), pipe)) > 0;) output.append(buffer, n);
+  EXPECT_EQ(pclose(pipe), 0) << output;
+  EXPECT_NE(output.find("frames/s"), std::string::npos) << "no progress bar on a terminal:\n" << output;
+  EXPECT_NE(output.find("/241 frames"), std::string::npos) << output;
   fs::remove_all(out);
 }
 
