@@ -2,7 +2,7 @@
 // commanded v(t) and applied u(t) with the ±ū lines, on a fixed time axis [0, t_end] with a
 // cursor at the frame's time, drawn on the CPU with the same PlotPanel as the static PNG.
 // (MuJoCo's mjr_figure was the first choice; under llvmpipe three figures cost 7.4 ms a
-// frame, as much as the 3D scene, against about 1 ms here: see README, Rendering.)
+// frame, as much as the 3D scene, against about 2 ms here: README, Videos and plots.)
 //
 // Each series is decimated as it streams in (min and max per time bucket, about one bucket a
 // pixel), so a frame costs the same at t = 0 and t = t_end. The value axes depend only on

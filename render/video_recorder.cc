@@ -90,7 +90,9 @@ VideoResult VideoRecorder::Record(const std::vector<TraceFeed*>& feeds, const st
         cursor.started = true;
         ++cursor.next;
       }
-      cursor.ended = feeds[c]->closed() && cursor.next == feeds[c]->size();
+      // Ended: closed with every row drawn and the last one before this frame (a row at exactly
+      // t_i is drawn as running whether or not the feed has closed yet: the same video always).
+      cursor.ended = feeds[c]->closed() && cursor.next == feeds[c]->size() && cursor.current.t < t - 1e-9;
       // An ended run holds its last frame, with how it ended, for a second.
       if (!cursor.ended || cursor.current.t >= t - 1.0) any_running = true;
     }

@@ -138,7 +138,9 @@ std::vector<RunReport> ExecuteRuns(std::vector<PreparedRun>& runs, const std::ve
     std::vector<VideoColumn> columns;
     for (const auto& run : runs) {
       if (run.scenario.model.empty()) {
-        throw ConfigError(run.scenario_file + ": model: a video draws the MJCF scene, and this scenario names no model (add one, e.g. --set model=models/msd.xml)");
+        throw ConfigError(run.scenario_file +
+                          ": model: a video draws the MJCF scene, and this scenario names no model (add one, e.g. "
+                          "--set model=models/msd.xml)");
       }
       video_models.push_back(run.model ? run.model : SharedModel(LoadScenarioModel(run.scenario)));
       columns.push_back(ColumnFor(run, video_models.back().get()));
