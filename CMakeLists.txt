@@ -35,6 +35,10 @@ endif()
 if(PPCBED_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
+# Every test under the sanitizers runs with Mesa's own small leaks suppressed (and only those).
+if(PPCBED_SANITIZE)
+  set(PPCBED_TEST_ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan_suppressions.txt:print_suppressions=0")
+endif()
 
 include(CTest)
 

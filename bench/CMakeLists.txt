@@ -24,4 +24,6 @@ if(BUILD_TESTING)
   add_test(NAME stepping_bench_runs COMMAND stepping_bench 0.05)
   add_test(NAME sweep_bench_runs COMMAND sweep_bench --quick)
   add_test(NAME video_bench_runs COMMAND video_bench --quick)
+  set_tests_properties(controller_bench_runs stepping_bench_runs sweep_bench_runs video_bench_runs
+                       PROPERTIES ENVIRONMENT "${PPCBED_TEST_ENVIRONMENT}")
 endif()

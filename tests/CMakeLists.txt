@@ -1,10 +1,5 @@
 include(GoogleTest)
 
-# Under the sanitizers, Mesa's own small leaks are suppressed (and only those).
-if(PPCBED_SANITIZE)
-  set(PPCBED_TEST_ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_suppressions.txt:print_suppressions=0")
-endif()
-
 # One test executable per source folder, mirroring the layout.
 function(ppcbed_test name)
   add_executable(${name} ${ARGN})
