@@ -174,7 +174,11 @@ int RunCli(int argc, char** argv) {
       compare_options.stop = &stop_requested;
       return RunCompare(compare_options);
     }
-    if (paper->parsed()) return RunPaper(paper_options);
+    if (paper->parsed()) {
+      CatchStopSignals();
+      paper_options.stop = &stop_requested;
+      return RunPaper(paper_options);
+    }
     if (sweep->parsed()) {
       CatchStopSignals();
       sweep_options.stop = &stop_requested;

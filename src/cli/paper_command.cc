@@ -78,6 +78,9 @@ std::vector<std::vector<double>> ReadColumns(const fs::path& trace, const std::v
   return columns;
 }
 
+// Thrown when the stop flag ends the paper between or inside runs.
+struct PaperInterrupted {};
+
 class PaperRunner {
  public:
   explicit PaperRunner(const PaperOptions& options) : options_(options) {}
@@ -90,7 +93,9 @@ class PaperRunner {
     PreparedRun run = PrepareRun(Scenario(experiment, controller), all);
     const std::string dir = (fs::path(options_.out_dir) / "runs" / id).string();
     PrepareOutputFolder(dir, true);
-    PaperRun r{id, experiment, controller, engine, x0, ExecuteRun(run, dir).metrics, 0};
+    if (Stopped()) throw PaperInterrupted{};
+    PaperRun r{id, experiment, controller, engine, x0, ExecuteRun(run, dir, options_.stop).metrics, 0};
+    if (r.metrics.status == RunStatus::kInterrupted) throw PaperInterrupted{};
     r.psi_inf = run.options.settling_band;
     return r;
   }
@@ -98,8 +103,12 @@ class PaperRunner {
   // Status of one E2 run from x1(0) = x0 (no files written).
   RunStatus Survives(const std::string& controller, double x0) {
     PreparedRun run = PrepareRun(Scenario("e2", controller), {"initial.x1=" + FormatDouble(x0)});
-    return SimulatePrepared(run, nullptr).status;
+    const RunStatus status = SimulatePrepared(run, nullptr, options_.stop).status;
+    if (status == RunStatus::kInterrupted) throw PaperInterrupted{};
+    return status;
   }
+
+  bool Stopped() const { return options_.stop != nullptr && options_.stop->load(); }
 
   std::string Scenario(const std::string& experiment, const std::string& controller) const {
     return (fs::path(options_.scenario_dir) / (experiment + "_" + controller + ".yaml")).string();
@@ -177,7 +186,9 @@ const PaperRun& Find(const std::vector<PaperRun>& runs, const std::string& id) {
 
 }  // namespace
 
-int RunPaper(const PaperOptions& options) {
+namespace {
+
+int RunExperiments(const PaperOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   const fs::path out(options.out_dir);
   for (const char* name : {"paper.md", "paper.json"}) {
@@ -185,6 +196,7 @@ int RunPaper(const PaperOptions& options) {
       throw std::runtime_error("output folder '" + options.out_dir + "' already holds a paper run (" + name +
                                "); choose another --out or pass --force");
     }
+    fs::remove(out / name);  // --force: an interrupted paper must not leave the old one beside new runs
   }
   fs::create_directories(out / "runs");
   PaperRunner runner(options);
@@ -343,6 +355,18 @@ int RunPaper(const PaperOptions& options) {
   WriteFileAtomically((out / "paper.md").string(), md);
   std::cout << md << "\n" << (out / "paper.md").string() << "\n" << (out / "paper.json").string() << "\n";
   return 0;
+}
+
+}  // namespace
+
+int RunPaper(const PaperOptions& options) {
+  try {
+    return RunExperiments(options);
+  } catch (const PaperInterrupted&) {
+    std::cerr << "ppcbed paper: interrupted; the runs so far are under " << (fs::path(options.out_dir) / "runs").string()
+              << ", paper.md and paper.json were not written\n";
+    return 130;
+  }
 }
 
 }  // namespace ppcbed

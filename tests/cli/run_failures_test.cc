@@ -96,6 +96,23 @@ TEST(RunFailuresTest, SigintEndsTheRunAsInterruptedWithItsFilesWritten) {
   ExpectNoPartialFiles(out);
 }
 
+TEST(RunFailuresTest, SigintDuringPaperKeepsTheRunsAndWritesNoPaper) {
+  const fs::path out = Out("paper_sigint");
+  const int code = ppcbed::testing::InterruptPpcbed({"paper", "--out", out.string()}, [&] {
+    // The first E1 run's folder: the paper has started (it takes over a second in all).
+    return fs::exists(out / "runs" / "e1_sappc_ode_x0.5" / "summary.json");
+  });
+  EXPECT_EQ(code, 130);
+  EXPECT_FALSE(fs::exists(out / "paper.md"));
+  EXPECT_FALSE(fs::exists(out / "paper.json"));
+  // Every run folder it left is complete (no summary claims a run that did not finish).
+  for (const auto& entry : fs::directory_iterator(out / "runs")) {
+    if (!fs::exists(entry.path() / "summary.json")) continue;
+    EXPECT_TRUE(fs::exists(entry.path() / "trace.csv")) << entry.path();
+  }
+  fs::remove_all(out);
+}
+
 TEST(RunFailuresTest, UnwritableOutputFolderIsNamed) {
   const Result r = Ppcbed("run " + SourcePath("scenarios/msd_pd.yaml") + " --out /proc/ppcbed_cannot_write_here");
   EXPECT_EQ(r.code, 2);
