@@ -68,7 +68,9 @@ PlotPanel::PlotPanel(cv::Mat* image, cv::Rect area, double t0, double t1, double
     }
   }
   cv::rectangle(*image_, area_, kInk, Thickness(2));
-  Text(title, {area_.x, area_.y - static_cast<int>(25 * scale_)}, 1.3, text);
+  // A title wider than the panel (narrow comparison columns) is set smaller to fit.
+  const double title_size = std::min(1.3, 1.3 * area_.width / std::max(1, TextWidth(title, 1.3)));
+  Text(title, {area_.x, area_.y - static_cast<int>(25 * scale_)}, title_size, text);
 }
 
 int PlotPanel::Thickness(double nominal) const { return std::max(1, static_cast<int>(std::lround(nominal * scale_))); }

@@ -106,8 +106,8 @@ int RunCli(int argc, char** argv) {
   std::vector<std::string> sets;
   bool force = false;
   VideoFlags video;
-  auto add_video_flags = [](CLI::App* command, VideoFlags* flags) {
-    CLI::Option* on = command->add_flag("--video", flags->video, "also render video.mp4 (H.264) and plot.png");
+  auto add_video_flags = [](CLI::App* command, VideoFlags* flags, const char* help) {
+    CLI::Option* on = command->add_flag("--video", flags->video, help);
     command->add_option("--video-size", flags->size, "video frame WIDTHxHEIGHT, even (default: video.width/height, 1280x720)")
         ->needs(on);
     command->add_option("--fps", flags->fps, "video frames per simulated second (default: video.fps, 30)")->needs(on);
@@ -117,14 +117,14 @@ int RunCli(int argc, char** argv) {
   run->add_option("--out", out, "output folder")->required();
   run->add_option("--set", sets, "override a scenario key: --set initial.x1=0.3 (repeatable)");
   run->add_flag("--force", force, "replace a run already in the output folder");
-  add_video_flags(run, &video);
+  add_video_flags(run, &video, "also render video.mp4 (H.264) and plot.png");
   CompareOptions compare_options;
   CLI::App* compare = app.add_subcommand("compare", "run 2-3 scenarios side by side: compare.md, plots, and with --video one video");
   compare->add_option("scenarios", compare_options.scenarios, "scenario YAML files")->required()->expected(2, 3);
   compare->add_option("--out", compare_options.out_dir, "output folder (one subfolder per run)")->required();
   compare->add_option("--set", compare_options.sets, "override a key in every scenario (repeatable)");
   compare->add_flag("--force", compare_options.force, "replace a comparison already in the output folder");
-  add_video_flags(compare, &compare_options.video);
+  add_video_flags(compare, &compare_options.video, "also render video.mp4: the runs side by side on one time axis");
   app.add_subcommand("list", "list the controllers, models and scenarios ppcbed knows");
   PaperOptions paper_options;
   paper_options.scenario_dir = (fs::path(PPCBED_SOURCE_DIR) / "scenarios" / "paper").string();

@@ -132,6 +132,18 @@ TEST(VideoCliTest, CompareRendersBothRunsSideBySide) {
   fs::remove_all(out);
 }
 
+TEST(VideoCliTest, CompareTakesThreeScenariosIncludingOneWithoutAFunnel) {
+  const fs::path out = TempOut("video_compare3");
+  const auto r = RunPpcbed("compare " + E3("sappc") + " " + E3("gppc") + " " + SourcePath("scenarios/msd_pd.yaml") +
+                           " --set duration=0.2 --video --video-size 384x216 --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(Summary(out / "msd_pd")["controller"], "pid");
+  const Decoded d = Decode(out / "video.mp4");
+  EXPECT_EQ(d.frames, 7);
+  EXPECT_EQ(d.width, 384);
+  fs::remove_all(out);
+}
+
 TEST(VideoCliTest, ViolatedRunHoldsItsLastFrameForASecond) {
   const fs::path out = TempOut("video_violated");
   const auto r = RunPpcbed("run " + E3("gppc") + " --set initial.x1=6 --video --video-size 320x180 --out " + out.string());
