@@ -1,10 +1,13 @@
 #include "plot_panel.h"
 
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <stdexcept>
 
 namespace ppcbed {
 
@@ -38,6 +41,15 @@ std::string PlotPanel::Label(double x) {
   char buffer[32];
   std::snprintf(buffer, sizeof(buffer), "%g", x);
   return buffer;
+}
+
+void WritePng(const std::string& path, const cv::Mat& image) {
+  const std::filesystem::path final_path(path);
+  const std::filesystem::path partial = final_path.parent_path() / (final_path.stem().string() + ".partial.png");
+  if (!cv::imwrite(partial.string(), image)) throw std::runtime_error("cannot write '" + partial.string() + "'");
+  std::error_code error;
+  std::filesystem::rename(partial, final_path, error);
+  if (error) throw std::runtime_error("cannot move '" + partial.string() + "' to '" + path + "': " + error.message());
 }
 
 PlotPanel::PlotPanel(cv::Mat* image, cv::Rect area, double t0, double t1, double lo, double hi,

@@ -14,6 +14,10 @@ namespace ppcbed {
 
 cv::Scalar Bgr(const unsigned char (&c)[3]);
 
+// Writes a PNG as "<stem>.partial.png", then renames it into place, so a crash never leaves a
+// half-written plot under its final name. Throws std::runtime_error naming the path.
+void WritePng(const std::string& path, const cv::Mat& image);
+
 class PlotPanel {
  public:
   // `area`: the plotting rectangle inside `image` (labels go around it). `log`: a log10 value

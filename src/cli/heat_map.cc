@@ -1,12 +1,13 @@
 #include "heat_map.h"
 
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+
+#include "plot_panel.h"
 
 namespace ppcbed {
 namespace {
@@ -126,7 +127,7 @@ void WriteHeatMap(const std::string& path, const HeatMapSpec& spec) {
     cv::rectangle(image, {bx, my - 14}, {bx + 18, my}, kMissing, cv::FILLED);
     Text(image, spec.missing_label, {bx + 24, my}, 0.45);
   }
-  if (!cv::imwrite(path, image)) throw std::runtime_error("cannot write '" + path + "'");
+  WritePng(path, image);
 }
 
 }  // namespace ppcbed

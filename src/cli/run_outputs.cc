@@ -20,7 +20,8 @@ namespace {
 
 const char* const kRunFiles[] = {"trace.csv",         "summary.json",         "scenario.resolved.yaml",
                                  "trace.csv.partial", "summary.json.partial", "scenario.resolved.yaml.partial",
-                                 "video.mp4",         "video.partial.mp4",    "plot.png"};
+                                 "video.mp4",         "video.partial.mp4",    "plot.png",
+                                 "plot.partial.png"};
 
 nlohmann::ordered_json Number(double x) {
   return std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json(nullptr);

@@ -2,7 +2,6 @@
 
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <cmath>
@@ -138,7 +137,7 @@ void PlotRun(const std::string& run_dir, const std::string& out_png) {
   input.Line(t, columns["u"], Bgr(PlotColours::kApplied), 4);
   input.Legend({{"v", Bgr(PlotColours::kCommand)}, {"u", Bgr(PlotColours::kApplied)}, {"+-u_max", Bgr(PlotColours::kLimit)}});
   cv::putText(image, "t [s]", {kWidth / 2, image.rows - 25}, cv::FONT_HERSHEY_SIMPLEX, 1.2, kInk, 2, cv::LINE_AA);
-  if (!cv::imwrite(out_png, image)) throw std::runtime_error("cannot write '" + out_png + "'");
+  WritePng(out_png, image);
 }
 
 }  // namespace ppcbed
