@@ -42,8 +42,11 @@ endif()
 
 include(CTest)
 
+# The libraries form a line, each linking only those before it (docs/architecture.md):
+# core → controllers → run → render → cli.
 add_subdirectory(src)
 add_subdirectory(controllers)
+add_subdirectory(src/run)
 add_subdirectory(render)
 add_subdirectory(src/cli)
 add_subdirectory(bench)

@@ -1,10 +1,10 @@
 # Benchmarks: ratios measured in one run, never timed assertions in tests.
 add_executable(controller_bench controller_bench.cc)
-target_link_libraries(controller_bench PRIVATE ppcbed_cli)
+target_link_libraries(controller_bench PRIVATE ppcbed_run)
 target_compile_definitions(controller_bench PRIVATE PPCBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(controller_bench PRIVATE ${PPCBED_WARNINGS})
 add_executable(stepping_bench stepping_bench.cc)
-target_link_libraries(stepping_bench PRIVATE ppcbed_cli)
+target_link_libraries(stepping_bench PRIVATE ppcbed_run)
 target_compile_definitions(stepping_bench PRIVATE PPCBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(stepping_bench PRIVATE ${PPCBED_WARNINGS})
 

@@ -54,9 +54,7 @@ int main(int argc, char** argv) {
     context.t = 0.4;
     Eigen::VectorXd state = r.controller->InitialState(context);
     if (state.size() > 2) state[2] = 3.0;  // δ > 0 (sappc)
-    ppcbed::ControlOutput out;
-    out.state_dot = Eigen::VectorXd::Zero(state.size());
-    out.signals = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(r.controller->signal_names().size()));
+    ppcbed::ControlOutput out = ppcbed::SizedOutput(*r.controller);
     double sink = 0;
     const double ns = BestNanosecondsPerCall(iterations, [&] {
       context.t += 1e-9;

@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <string>
 
-#include "csv_trace.h"
+#include "trace_writer.h"
 #include "mujoco_error.h"
 #include "prepared_run.h"
 

@@ -20,7 +20,7 @@
 
 #include "mujoco_error.h"
 #include "prepared_run.h"
-#include "run_outputs.h"
+#include "run_execution.h"
 
 namespace {
 

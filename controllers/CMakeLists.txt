@@ -1,4 +1,5 @@
-# ppcbed_controllers: one folder per family, one explicit registry.
+# ppcbed_controllers: one folder per family, one explicit registry. Links only the core (the
+# Controller interface, declared outputs, YAML reading).
 add_library(ppcbed_controllers
   registry.cc
   classic/saturated_pid.cc

@@ -1,7 +1,7 @@
 # The code a fuzz input runs, shared by the fuzzer and the regression test.
 add_library(ppcbed_fuzz_input scenario_input.cc)
 target_include_directories(ppcbed_fuzz_input PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ppcbed_fuzz_input PUBLIC ppcbed_controllers)
+target_link_libraries(ppcbed_fuzz_input PUBLIC ppcbed_run)
 target_compile_options(ppcbed_fuzz_input PRIVATE ${PPCBED_WARNINGS})
 
 # The libFuzzer target: only in the fuzzing configuration (clang, -DPPCBED_FUZZ=ON; `make fuzz`).

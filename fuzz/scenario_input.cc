@@ -2,12 +2,13 @@
 
 #include <vector>
 
-#include "registry.h"
-#include "scenario.h"
+#include "prepared_run.h"
 
 namespace ppcbed {
+namespace {
 
-void ParseScenarioInput(const std::string& input) {
+// The text before a line "%%" and the --set assignments after it, one a line.
+ScenarioDocument DocumentOf(const std::string& input) {
   std::string text = input;
   std::vector<std::string> sets;
   const size_t separator = input.find("\n%%\n");
@@ -21,22 +22,25 @@ void ParseScenarioInput(const std::string& input) {
       start = end + 1;
     }
   }
-  ScenarioDocument doc = ScenarioDocumentFromText(text, "fuzz.yaml", sets);
+  return ScenarioDocumentFromText(text, "fuzz.yaml", sets);
+}
+
+}  // namespace
+
+void ParseScenarioInput(const std::string& input) {
+  ScenarioDocument doc = DocumentOf(input);
   YamlSection root(doc.root, doc.origin, "");
   const Scenario scenario = ParseScenario(root);
+  // The MuJoCo model is not loaded (a fuzz input names any path): its plant has order 2.
   const int order = scenario.ode && scenario.engine == "ode" ? scenario.ode->order() : 2;
-  YamlSection section = root.Section("controller", true);
-  std::unique_ptr<Controller> controller = MakeController(section, order);
-  root.RejectUnknownKeys();
+  const std::unique_ptr<Controller> controller = MakeScenarioController(root, order);
   // One evaluation at the initial state: the parsed numbers reach the controller's math.
   ControlContext context;
-  context.x = order == 1 ? Eigen::VectorXd::Constant(1, scenario.x1) : Eigen::VectorXd(Eigen::Vector2d(scenario.x1, scenario.x2));
+  context.x = scenario.InitialState(order);
   context.input_limit = 20;
   context.reference = Signal(scenario.reference).Sample(0.0);
   const Eigen::VectorXd state = controller->InitialState(context);
-  ControlOutput out;
-  out.state_dot = Eigen::VectorXd::Zero(state.size());
-  out.signals = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(controller->signal_names().size()));
+  ControlOutput out = SizedOutput(*controller);
   controller->Evaluate(context, state, &out);
 }
 

@@ -1,5 +1,9 @@
 #include "plot_panel.h"
 
+#include "io_error.h"
+#include "number_format.h"
+#include "output_file.h"
+
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -46,10 +50,8 @@ std::string PlotPanel::Label(double x) {
 void WritePng(const std::string& path, const cv::Mat& image) {
   const std::filesystem::path final_path(path);
   const std::filesystem::path partial = final_path.parent_path() / (final_path.stem().string() + ".partial.png");
-  if (!cv::imwrite(partial.string(), image)) throw std::runtime_error("cannot write '" + partial.string() + "'");
-  std::error_code error;
-  std::filesystem::rename(partial, final_path, error);
-  if (error) throw std::runtime_error("cannot move '" + partial.string() + "' to '" + path + "': " + error.message());
+  if (!cv::imwrite(partial.string(), image)) throw IoError("cannot write '" + partial.string() + "'");
+  CommitPartialFile(partial.string(), path);
 }
 
 PlotPanel::PlotPanel(cv::Mat* image, cv::Rect area, double t0, double t1, double lo, double hi,

@@ -7,24 +7,23 @@
 
 namespace ppcbed {
 
-void TraceFeed::Begin(const std::vector<std::string>& columns) {
+void TraceFeed::Begin(const OutputLayout& columns) {
   if (downstream_) downstream_->Begin(columns);
-  auto find = [&](const char* name) {
-    const auto it = std::find(columns.begin(), columns.end(), name);
-    return it == columns.end() ? -1 : static_cast<int>(it - columns.begin());
-  };
-  if (find("t") != 0 || find("x1") != 1) throw std::invalid_argument("trace columns must start with t, x1");
-  index_x2_ = find("x2");
-  index_yd_ = find("yd");
-  index_e_ = find("e");
-  index_v_ = find("v");
-  index_u_ = find("u");
-  if (index_yd_ < 0 || index_e_ < 0 || index_v_ < 0 || index_u_ < 0) {
-    throw std::invalid_argument("trace columns lack one of yd, e, v, u");
+  index_x1_ = columns.Find(OutputRole::kState);
+  index_x2_ = index_x1_ >= 0 && index_x1_ + 1 < columns.size() && columns[index_x1_ + 1].role == OutputRole::kState
+                  ? index_x1_ + 1
+                  : -1;
+  index_yd_ = columns.Find(OutputRole::kReference);
+  index_e_ = columns.Find(OutputRole::kError);
+  index_v_ = columns.Find(OutputRole::kCommand);
+  index_u_ = columns.Find(OutputRole::kApplied);
+  if (columns.Find(OutputRole::kTime) != 0 || index_x1_ < 0 || index_yd_ < 0 || index_e_ < 0 || index_v_ < 0 ||
+      index_u_ < 0) {
+    throw std::invalid_argument("trace columns lack one of t, x1, yd, e, v, u");
   }
-  index_P_ = find("P");
-  index_p_ = find("p");
-  index_delta_ = find("delta");
+  index_P_ = columns.Find(OutputRole::kFunnel);
+  index_p_ = columns.Find(OutputRole::kFunnelIndex);
+  index_delta_ = columns.Find(OutputRole::kDecayRate);
 }
 
 void TraceFeed::Row(const std::vector<double>& values) {
@@ -32,7 +31,7 @@ void TraceFeed::Row(const std::vector<double>& values) {
   VideoSample s;
   auto get = [&](int index) { return index >= 0 ? values[static_cast<size_t>(index)] : NAN; };
   s.t = values[0];
-  s.x1 = values[1];
+  s.x1 = values[static_cast<size_t>(index_x1_)];
   s.x2 = index_x2_ >= 0 ? values[static_cast<size_t>(index_x2_)] : 0.0;
   s.yd = get(index_yd_);
   s.e = get(index_e_);

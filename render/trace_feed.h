@@ -4,13 +4,14 @@
 #pragma once
 
 #include <atomic>
+#include <cmath>
 #include <condition_variable>
 #include <deque>
 #include <mutex>
 #include <string>
 #include <vector>
 
-#include "simulation.h"
+#include "trace_sink.h"
 
 namespace ppcbed {
 
@@ -25,7 +26,9 @@ class TraceFeed final : public TraceSink {
   // Rows are forwarded to `downstream` (may be null) before the feed keeps them.
   explicit TraceFeed(TraceSink* downstream = nullptr) : downstream_(downstream) {}
 
-  void Begin(const std::vector<std::string>& columns) override;
+  // Finds the columns it draws by role. Throws std::invalid_argument when the time, x1, y_d,
+  // e, v or u column is missing.
+  void Begin(const OutputLayout& columns) override;
   void Row(const std::vector<double>& values) override;
   // No more rows will come (the run ended, however it ended); `end_note` says how, for the
   // last frames ("" for a run that finished). Wakes a waiting reader.
@@ -39,13 +42,10 @@ class TraceFeed final : public TraceSink {
   size_t size() const;
   bool closed() const;
   std::string end_note() const;
-  bool has_funnel() const { return index_P_ >= 0; }
-  bool has_index() const { return index_p_ >= 0; }
-  bool has_delta() const { return index_delta_ >= 0; }
 
  private:
   TraceSink* downstream_;
-  int index_x2_ = -1, index_yd_ = -1, index_e_ = -1, index_v_ = -1, index_u_ = -1;
+  int index_x1_ = -1, index_x2_ = -1, index_yd_ = -1, index_e_ = -1, index_v_ = -1, index_u_ = -1;
   int index_P_ = -1, index_p_ = -1, index_delta_ = -1;
   mutable std::mutex mutex_;
   std::condition_variable changed_;

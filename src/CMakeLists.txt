@@ -1,20 +1,25 @@
-# ppcbed_core: MuJoCo ownership and error routing, the plant, signals, scenarios, the
-# simulation loop and its outputs. Controllers plug in through controllers/controller.h.
+# ppcbed_core, the ground floor: MuJoCo ownership and error routing, the plants, time signals,
+# the controller interface and declared outputs, the sampled and continuous loops, trace and
+# file output, YAML reading. Everything above links it; it links nothing of ppcbed.
 add_library(ppcbed_core
-  csv_trace.cc
+  closed_loop_recorder.cc
+  continuous_integrators.cc
+  csv.cc
   mujoco_error.cc
   mujoco_handles.cc
   mujoco_plant.cc
+  number_format.cc
   ode_plant.cc
-  continuous_integrators.cc
-  scenario.cc
+  output_file.cc
+  output_layout.cc
+  run_metrics.cc
   signals.cc
   simulation.cc
+  trace_reader.cc
+  trace_writer.cc
   yaml_section.cc
 )
-target_include_directories(ppcbed_core PUBLIC
-  ${CMAKE_CURRENT_SOURCE_DIR}
-  ${PROJECT_SOURCE_DIR}/controllers)
+target_include_directories(ppcbed_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Boost 1.74 REQUIRED)
 find_package(SUNDIALS 6 REQUIRED)
 target_link_libraries(ppcbed_core PUBLIC mujoco::mujoco Eigen3::Eigen yaml-cpp PRIVATE Boost::headers SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared)

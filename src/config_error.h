@@ -6,12 +6,15 @@
 #include <stdexcept>
 #include <string>
 
+#include "input_error.h"
+#include "number_format.h"  // FormatDouble: how every message quotes a number
+
 namespace ppcbed {
 
 // A complete, user-facing message: "<file>:<line>: <key>: <problem>".
-class ConfigError : public std::runtime_error {
+class ConfigError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using InputError::InputError;
 };
 
 class ParameterError : public std::invalid_argument {
@@ -25,8 +28,5 @@ class ParameterError : public std::invalid_argument {
   std::string key_;
   std::string problem_;
 };
-
-// Shortest decimal text that reads back to the same double (std::to_chars).
-std::string FormatDouble(double x);
 
 }  // namespace ppcbed

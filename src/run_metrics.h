@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "output_layout.h"
+
 namespace ppcbed {
 
 enum class RunStatus { kOk, kViolated, kDiverged, kInterrupted };
@@ -29,7 +31,15 @@ struct RunMetrics {
   double settling_band = 0.0;      // m
   double saturated_fraction = 0.0; // share of updates with |v| > ū
   std::vector<std::string> warnings;    // engine warnings
-  std::vector<std::pair<std::string, double>> final_signals;  // controller signals, last row
+  struct FinalSignal {
+    std::string name;
+    OutputRole role;
+    double value;
+  };
+  std::vector<FinalSignal> final_signals;  // controller signals, last row
 };
+
+// The final value of the controller signal with `role` (e.g. kDecayRate), NaN if none.
+double FinalValue(const RunMetrics& metrics, OutputRole role);
 
 }  // namespace ppcbed

@@ -15,13 +15,13 @@
 #include <atomic>
 #include <optional>
 #include <string>
-#include <vector>
 
 #include "controller.h"
 #include "ode_plant.h"
 #include "plant.h"
 #include "run_metrics.h"
 #include "signals.h"
+#include "trace_sink.h"
 
 namespace ppcbed {
 
@@ -35,16 +35,9 @@ struct SimulationOptions {
   const std::atomic<bool>* stop = nullptr;  // set asynchronously (signal) to end as interrupted
 };
 
-// Receives the trace, one row per control update.
-class TraceSink {
- public:
-  virtual ~TraceSink() = default;
-  virtual void Begin(const std::vector<std::string>& columns) = 0;
-  virtual void Row(const std::vector<double>& values) = 0;
-};
-
-// Column names of the trace: t, x1..xn, yd, e, v, u, then the controller's signals.
-std::vector<std::string> TraceColumns(int order, const Controller& controller);
+// The trace's columns: t, x1..xn, yd, e, v, u (each with its role), then the controller's
+// declared signals.
+OutputLayout TraceLayout(int order, const Controller& controller);
 
 // Runs the closed loop to the end or to the first violation, divergence or stop request.
 // Never throws for what the physics or the controller do; throws std::invalid_argument for

@@ -6,14 +6,6 @@
 
 namespace ppcbed {
 
-std::string FormatDouble(double x) {
-  if (std::isnan(x)) return "nan";
-  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
-  char buffer[32];
-  auto result = std::to_chars(buffer, buffer + sizeof(buffer), x);
-  return std::string(buffer, result.ptr);
-}
-
 std::string YamlOrigin::Where(const std::string& path, const YAML::Mark& mark) const {
   if (overridden.count(path) > 0) return "--set " + path;
   if (mark.line < 0) return file;

@@ -19,8 +19,14 @@ ppcbed_test(core_tests
   src/simulation_test.cc
   src/yaml_section_test.cc
   src/continuous_integrators_test.cc
-  src/scenario_fuzz_regressions_test.cc
-  src/scenario_test.cc
+)
+ppcbed_test(run_tests
+  run/scenario_test.cc
+  run/scenario_fuzz_regressions_test.cc
+  run/prepared_run_test.cc
+  run/paper_msd_test.cc
+  run/cross_engine_test.cc
+  run/paper_claims_test.cc
 )
 ppcbed_test(controllers_tests
   controllers/saturated_pid_test.cc
@@ -36,15 +42,12 @@ ppcbed_test(render_tests
   render/video_recorder_test.cc
 )
 ppcbed_test(cli_tests
-  cli/prepared_run_test.cc
   cli/ppcbed_cli_test.cc
-  cli/paper_msd_test.cc
-  cli/cross_engine_test.cc
-  cli/paper_claims_test.cc
   cli/run_failures_test.cc
   cli/sweep_test.cc
   cli/video_cli_test.cc
 )
 add_dependencies(cli_tests ppcbed)
+add_dependencies(run_tests ppcbed)
 target_include_directories(cli_tests SYSTEM PRIVATE ${OPENCV_INCLUDE_DIR} ${PROJECT_SOURCE_DIR}/src/cli)
 target_link_libraries(cli_tests PRIVATE ${OPENCV_LIBRARIES})

@@ -7,13 +7,13 @@
 #include <string>
 #include <vector>
 
-#include "simulation.h"
+#include "trace_sink.h"
 
 namespace ppcbed::testing {
 
 class TraceCapture final : public TraceSink {
  public:
-  void Begin(const std::vector<std::string>& c) override { columns = c; }
+  void Begin(const OutputLayout& c) override { columns = c.names(); }
   void Row(const std::vector<double>& v) override { rows.push_back(v); }
 
   // Index of a column; a missing one fails the test.

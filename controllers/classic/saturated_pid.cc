@@ -7,6 +7,8 @@
 namespace ppcbed {
 
 SaturatedPid::SaturatedPid(const SaturatedPidParams& params, int plant_order) : params_(params), order_(plant_order) {
+  states_.Add("integral", "[x1]·s");
+  signals_.Add("integral", "[x1]·s");
   if (!(params.kp > 0) || !std::isfinite(params.kp)) {
     throw ParameterError("kp", "must be a positive gain in N/m (got " + FormatDouble(params.kp) + ")");
   }

@@ -28,8 +28,6 @@ class SaturatedPid final : public Controller {
   SaturatedPid(const SaturatedPidParams& params, int plant_order);
 
   std::string name() const override { return "pid"; }
-  std::vector<std::string> state_names() const override { return {"integral"}; }
-  std::vector<std::string> signal_names() const override { return {"integral"}; }
   Eigen::VectorXd InitialState(const ControlContext& context) const override;
   void Evaluate(const ControlContext& context, const Eigen::VectorXd& state, ControlOutput* output) const override;
 

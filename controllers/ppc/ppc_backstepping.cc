@@ -80,34 +80,37 @@ PpcBackstepping::PpcBackstepping(const PpcParams& params, int plant_order) : par
   alpha_params_.damping = p.nonlinear_damping;
   alpha_params_.k1 = p.phi1.col(0);
 
-  int index = r_;
-  if (p.decay == DecayLaw::kAdaptive) {
-    delta_index_ = index++;
-    mu0_index_ = index++;
+  DeclareOutputs();
+}
+
+// State and signals, declared once: each slot index is what Evaluate writes.
+void PpcBackstepping::DeclareOutputs() {
+  const PpcParams& p = params_;
+  const bool adaptive = p.decay == DecayLaw::kAdaptive;
+  for (int k = 1; k <= r_; ++k) states_.Add(std::string("theta_hat_").append(std::to_string(k)), "-");
+  if (adaptive) {
+    delta_index_ = states_.Add("delta", "1/s");
+    mu0_index_ = states_.Add("mu0", "-");
   }
-  if (p.saturation) xi_index_ = index++;
-  if (p.psi_form == PsiForm::kRate && p.decay == DecayLaw::kAdaptive) psi_index_ = index++;
-}
+  if (p.saturation) xi_index_ = states_.Add("xi", "[u]");
+  if (p.psi_form == PsiForm::kRate && adaptive) psi_index_ = states_.Add("Psi", "-");
 
-std::vector<std::string> PpcBackstepping::state_names() const {
-  std::vector<std::string> names;
-  for (int k = 1; k <= r_; ++k) names.push_back(std::string("theta_hat_").append(std::to_string(k)));
-  if (delta_index_ >= 0) names.insert(names.end(), {"delta", "mu0"});
-  if (xi_index_ >= 0) names.push_back("xi");
-  if (psi_index_ >= 0) names.push_back("Psi");
-  return names;
-}
-
-std::vector<std::string> PpcBackstepping::signal_names() const {
-  std::vector<std::string> names = {"P"};
-  if (delta_index_ >= 0) names.push_back("p");
-  names.insert(names.end(), {"Psi", "delta"});
-  if (delta_index_ >= 0) names.push_back("delta_dot");
-  if (xi_index_ >= 0) names.push_back("xi");
-  names.insert(names.end(), {"zeta", "z1"});
-  if (n_ == 2) names.insert(names.end(), {"z2", "alpha1"});
-  for (int k = 1; k <= r_; ++k) names.push_back(std::string("theta_hat_").append(std::to_string(k)));
-  return names;
+  slots_.P = signals_.Add(OutputRole::kFunnel, "[x1]");
+  if (adaptive) slots_.p = signals_.Add(OutputRole::kFunnelIndex, "[x1]");
+  slots_.psi = signals_.Add("Psi", "-");
+  slots_.delta = signals_.Add(OutputRole::kDecayRate, "1/s");
+  if (adaptive) slots_.delta_dot = signals_.Add("delta_dot", "1/s^2");
+  if (p.saturation) slots_.xi = signals_.Add("xi", "[u]");
+  slots_.zeta = signals_.Add("zeta", "-");
+  slots_.z1 = signals_.Add("z1", "-");
+  if (n_ == 2) {
+    slots_.z2 = signals_.Add("z2", "[x2]");
+    slots_.alpha1 = signals_.Add("alpha1", "[x2]");
+  }
+  for (int k = 1; k <= r_; ++k) {
+    const int slot = signals_.Add(std::string("theta_hat_").append(std::to_string(k)), "-");
+    if (k == 1) slots_.theta_hat = slot;
+  }
 }
 
 double PpcBackstepping::InitialMu0(const ControlContext& c) const {
@@ -129,7 +132,7 @@ double PpcBackstepping::InitialMu0(const ControlContext& c) const {
 }
 
 Eigen::VectorXd PpcBackstepping::InitialState(const ControlContext& c) const {
-  Eigen::VectorXd s = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(state_names().size()));
+  Eigen::VectorXd s = Eigen::VectorXd::Zero(states_.size());
   s.head(r_) = params_.theta_hat0;
   if (delta_index_ >= 0) {
     s[delta_index_] = 0.0;
@@ -253,20 +256,20 @@ void PpcBackstepping::Evaluate(const ControlContext& c, const Eigen::VectorXd& s
   }
   if (psi_index_ >= 0) out->state_dot[psi_index_] = psi_dot;
 
-  int k = 0;
-  out->signals[k++] = P;
-  if (adaptive) out->signals[k++] = pif;
-  out->signals[k++] = psi;
-  out->signals[k++] = delta;
-  if (adaptive) out->signals[k++] = delta_dot;
-  if (xi_index_ >= 0) out->signals[k++] = xi;
-  out->signals[k++] = f.zeta;
-  out->signals[k++] = f.z1;
+  Eigen::VectorXd& signal = out->signals;
+  signal[slots_.P] = P;
+  if (adaptive) signal[slots_.p] = pif;
+  signal[slots_.psi] = psi;
+  signal[slots_.delta] = delta;
+  if (adaptive) signal[slots_.delta_dot] = delta_dot;
+  if (xi_index_ >= 0) signal[slots_.xi] = xi;
+  signal[slots_.zeta] = f.zeta;
+  signal[slots_.z1] = f.z1;
   if (n_ == 2) {
-    out->signals[k++] = z2;
-    out->signals[k++] = f.alpha1;
+    signal[slots_.z2] = z2;
+    signal[slots_.alpha1] = f.alpha1;
   }
-  for (int i = 0; i < r_; ++i) out->signals[k++] = theta[i];
+  signal.segment(slots_.theta_hat, r_) = theta;
 }
 
 }  // namespace ppcbed::ppc

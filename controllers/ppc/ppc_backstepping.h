@@ -39,6 +39,8 @@
 //   gppc only:   delta [1/s] > 0
 // Internal state: θ̂ (r), then δ and μ0 (sappc; μ0 is fixed at t = 0 from the initial
 // state, derivative 0), ξ (saturation), Ψ (psi_form = rate).
+// Signals: P (role kFunnel), p (sappc, kFunnelIndex), Psi, delta (kDecayRate), delta_dot
+// (sappc), xi (saturation), zeta, z1, z2 and alpha1 (n = 2), theta_hat_1..r.
 // The constructor throws ParameterError naming the key and quoting the bad value.
 #pragma once
 
@@ -77,9 +79,6 @@ class PpcBackstepping final : public Controller {
   PpcBackstepping(const PpcParams& params, int plant_order);
 
   std::string name() const override { return params_.decay == DecayLaw::kAdaptive ? "sappc" : "gppc"; }
-  std::vector<std::string> state_names() const override;
-  std::vector<std::string> signal_names() const override;
-  int funnel_signal() const override { return 0; }  // "P"
   Eigen::VectorXd InitialState(const ControlContext& context) const override;
   void Evaluate(const ControlContext& context, const Eigen::VectorXd& state, ControlOutput* output) const override;
   void ProjectState(Eigen::VectorXd* state) const override;
@@ -98,12 +97,18 @@ class PpcBackstepping final : public Controller {
   double DeltaDdot(double abs_e, double abs_e_dot, double p, double P, double p_dot, double P_dot, double delta,
                    double delta_dot) const;
 
+  void DeclareOutputs();
+
   PpcParams params_;
   int n_;
   int r_;
   double a_;
   FirstVirtualControlParams alpha_params_;
-  int delta_index_ = -1, mu0_index_ = -1, xi_index_ = -1, psi_index_ = -1;
+  int delta_index_ = -1, mu0_index_ = -1, xi_index_ = -1, psi_index_ = -1;  // in states_
+  struct SignalSlots {
+    int P = -1, p = -1, psi = -1, delta = -1, delta_dot = -1, xi = -1, zeta = -1, z1 = -1, z2 = -1, alpha1 = -1;
+    int theta_hat = -1;  // first of r
+  } slots_;  // in signals_
 };
 
 }  // namespace ppcbed::ppc

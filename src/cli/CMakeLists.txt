@@ -1,21 +1,31 @@
-# ppcbed_cli: scenario → prepared run → outputs, and the subcommands. The executable is thin.
+# ppcbed_cli, the top floor: one file per subcommand (<name>_command.cc, listed in
+# subcommands.h) and the small layer they share (exit codes, stop signals, video flags,
+# progress, running several runs with a video). The executable is thin.
 add_library(ppcbed_cli
-  commands.cc
+  cli_app.cc
   compare_command.cc
-  heat_map.cc
-  model_cache.cc
-  sweep_command.cc
-  sweep_grid.cc
-  trace_plot.cc
-  prepared_run.cc
-  run_outputs.cc
-  run_table.cc
+  exit_codes.cc
+  list_command.cc
+  ordered_row_writer.cc
+  paper_claims.cc
   paper_command.cc
+  paper_runner.cc
+  plot_command.cc
   progress_bar.cc
+  run_command.cc
+  run_execution.cc
+  stop_signal.cc
+  sweep_command.cc
+  sweep_controllers.cc
+  sweep_grid.cc
+  sweep_heat_maps.cc
+  sweep_merge_command.cc
+  sweep_rows.cc
+  table_command.cc
+  video_flags.cc
 )
 target_include_directories(ppcbed_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_include_directories(ppcbed_cli SYSTEM PRIVATE ${OPENCV_INCLUDE_DIR})
-target_link_libraries(ppcbed_cli PUBLIC ppcbed_core ppcbed_controllers ppcbed_render PRIVATE nlohmann_json::nlohmann_json CLI11::CLI11)
+target_link_libraries(ppcbed_cli PUBLIC ppcbed_render PRIVATE CLI11::CLI11)
 target_compile_definitions(ppcbed_cli PRIVATE PPCBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(ppcbed_cli PRIVATE ${PPCBED_WARNINGS})
 

@@ -3,37 +3,37 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
-#include <regex>
+#include <memory>
+
+#include <CLI/CLI.hpp>
 
 #include "config_error.h"
-#include "csv_trace.h"
-#include "progress_bar.h"
-#include "run_outputs.h"
-#include "run_table.h"
+#include "exit_codes.h"
+#include "output_file.h"
+#include "run_execution.h"
+#include "stop_signal.h"
+#include "subcommands.h"
+#include "table_command.h"
 #include "trace_plot.h"
 
 namespace ppcbed {
 namespace fs = std::filesystem;
 
-std::vector<std::string> VideoOverrides(const VideoFlags& flags) {
-  std::vector<std::string> sets;
-  if (!flags.size.empty()) {
-    static const std::regex pattern(R"((\d{1,5})x(\d{1,5}))");
-    std::smatch match;
-    if (!std::regex_match(flags.size, match, pattern)) {
-      throw ConfigError("--video-size " + flags.size + ": expected WIDTHxHEIGHT, e.g. --video-size 1280x720");
-    }
-    sets.push_back("video.width=" + match[1].str());
-    sets.push_back("video.height=" + match[2].str());
+namespace {
+
+// Each run's folder is named after its scenario file; repeated names get a number.
+std::vector<std::string> RunLabels(const std::vector<std::string>& scenarios) {
+  std::vector<std::string> labels;
+  std::map<std::string, int> seen;
+  for (const auto& scenario : scenarios) {
+    const std::string stem = fs::path(scenario).stem().string();
+    const int repeat = ++seen[stem];
+    labels.push_back(repeat == 1 ? stem : stem + '-' + std::to_string(repeat));
   }
-  if (flags.fps != 0) sets.push_back("video.fps=" + FormatDouble(flags.fps));
-  return sets;
+  return labels;
 }
 
-std::function<void(long, long)> RenderProgress() {
-  auto bar = std::make_shared<ProgressBar>("frames");
-  return [bar](long done, long total) { bar->Update(done, total); };
-}
+}  // namespace
 
 int RunCompare(const CompareOptions& options) {
   if (options.scenarios.size() < 2 || options.scenarios.size() > 3) {
@@ -43,14 +43,7 @@ int RunCompare(const CompareOptions& options) {
   if (options.video.video) {
     for (auto& s : VideoOverrides(options.video)) sets.push_back(s);
   }
-  // Each run's folder is named after its scenario file; repeated names get a number.
-  std::vector<std::string> labels;
-  std::map<std::string, int> seen;
-  for (const auto& scenario : options.scenarios) {
-    const std::string stem = fs::path(scenario).stem().string();
-    const int repeat = ++seen[stem];
-    labels.push_back(repeat == 1 ? stem : stem + '-' + std::to_string(repeat));
-  }
+  const std::vector<std::string> labels = RunLabels(options.scenarios);
   std::vector<PreparedRun> runs;
   for (const auto& scenario : options.scenarios) runs.push_back(PrepareRun(scenario, sets));
   const fs::path out(options.out_dir);
@@ -59,14 +52,7 @@ int RunCompare(const CompareOptions& options) {
     dirs.push_back((out / label).string());
     PrepareOutputFolder(dirs.back(), options.force);
   }
-  for (const char* name : {"compare.md", "video.mp4", "video.partial.mp4"}) {
-    if (!fs::exists(out / name)) continue;
-    if (!options.force) {
-      throw std::runtime_error("output folder '" + options.out_dir + "' already holds a comparison (" + name +
-                               "); choose another --out or pass --force to replace it");
-    }
-    fs::remove(out / name);
-  }
+  ClaimOutputFolder(options.out_dir, {"compare.md", "video.mp4", "video.partial.mp4"}, options.force, "a comparison");
 
   VideoRequest request;
   request.path = (out / "video.mp4").string();
@@ -94,6 +80,20 @@ int RunCompare(const CompareOptions& options) {
               << (video->complete ? "" : ", stopped early") << ")\n";
   }
   return code;
+}
+
+Subcommand AddCompareCommand(CLI::App& app) {
+  auto o = std::make_shared<CompareOptions>();
+  CLI::App* compare = app.add_subcommand("compare", "run 2-3 scenarios side by side: compare.md, plots, and with --video one video");
+  compare->add_option("scenarios", o->scenarios, "scenario YAML files")->required()->expected(2, 3);
+  compare->add_option("--out", o->out_dir, "output folder (one subfolder per run)")->required();
+  compare->add_option("--set", o->sets, "override a key in every scenario (repeatable)");
+  compare->add_flag("--force", o->force, "replace a comparison already in the output folder");
+  AddVideoFlags(compare, &o->video, "also render video.mp4: the runs side by side on one time axis");
+  return {compare, [o] {
+            o->stop = CatchStopSignals();
+            return RunCompare(*o);
+          }};
 }
 
 }  // namespace ppcbed

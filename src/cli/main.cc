@@ -1,3 +1,3 @@
-#include "commands.h"
+#include "cli_app.h"
 
 int main(int argc, char** argv) { return ppcbed::RunCli(argc, argv); }

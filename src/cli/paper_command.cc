@@ -1,149 +1,90 @@
 #include "paper_command.h"
 
-#include <nlohmann/json.hpp>
+#include <CLI/CLI.hpp>
 
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <sstream>
+#include <memory>
 
-#include "csv_trace.h"
-#include "prepared_run.h"
-#include "run_outputs.h"
+#include "number_format.h"
+#include "output_file.h"
+#include "paper_claims.h"
+#include "paper_runner.h"
+#include "run_folder.h"
+#include "stop_signal.h"
+#include "subcommands.h"
+#include "summary_json.h"
+#include "trace_reader.h"
+
+#ifndef PPCBED_SOURCE_DIR
+#define PPCBED_SOURCE_DIR "."
+#endif
 
 namespace ppcbed {
 namespace fs = std::filesystem;
-using Json = nlohmann::ordered_json;
 
 namespace {
 
-struct PaperRun {
-  std::string id, experiment, controller, engine;
-  double x0 = 0;
-  RunMetrics metrics;
-  double psi_inf = 0;
+// E1: the paper gives no initial errors; these span 10 to 200 Ψ∞ (odd-symmetric plant).
+const std::vector<double> kE1Errors = {0.5, 1, 2, 5, 10};
+
+std::string Fixed(double x, int digits) { return FormatFixed(x, digits); }
+std::string General(double x) { return FormatSignificant(x, 3); }
+std::string Milliseconds(double seconds) { return General(seconds * 1e3) + " ms"; }
+
+struct PaperResults {
+  std::vector<PaperRun> runs;
+  Scan scan_sappc, scan_gppc;
 };
 
-// Overrides that select an engine for a scenario written for either.
-std::vector<std::string> EngineSets(const std::string& engine) {
-  if (engine == "mujoco") return {"engine=mujoco"};
-  if (engine == "ode") return {"engine=ode", "ode.continuous=false"};
-  // CVODE (BDF): near the funnel's edge the continuous loop turns stiff (E2 baseline from 5.42 m).
-  return {"engine=ode", "ode.continuous=true", "ode.integrator=cvode"};
+PaperResults RunAll(PaperRunner& runner) {
+  PaperResults r;
+  for (double e0 : kE1Errors) {
+    for (const char* c : {"sappc", "gppc"}) {
+      for (const char* engine : {"ode", "ode-continuous"}) r.runs.push_back(runner.Run("e1", c, engine, e0));
+    }
+  }
+  // E2: scan, then the default state and the proposed controller's limit for both.
+  r.scan_sappc = ScanE2(runner, "sappc");
+  r.scan_gppc = ScanE2(runner, "gppc");
+  std::vector<double> e2_states = {1.0};
+  if (std::isfinite(r.scan_sappc.limit)) e2_states.push_back(std::floor(r.scan_sappc.limit * 100) / 100);
+  for (double x0 : e2_states) {
+    for (const char* c : {"sappc", "gppc"}) {
+      for (const char* engine : {"ode", "ode-continuous"}) r.runs.push_back(runner.Run("e2", c, engine, x0));
+    }
+  }
+  // E3/E4: the MSD on MuJoCo and on the reference engine.
+  for (const char* e : {"e3", "e4"}) {
+    const double x0 = std::string(e) == "e3" ? 0.6 : -0.6;
+    for (const char* c : {"sappc", "gppc"}) {
+      for (const char* engine : {"mujoco", "ode", "ode-continuous"}) r.runs.push_back(runner.Run(e, c, engine, x0));
+    }
+  }
+  return r;
 }
 
-Json Number(double x) { return std::isfinite(x) ? Json(x) : Json(nullptr); }
-
-double FinalSignal(const RunMetrics& m, const std::string& name) {
-  for (const auto& [n, v] : m.final_signals) {
-    if (n == name) return v;
+// Engines compared on the same sampled loop, from the runs' traces.
+void CompareEngines(const fs::path& out, Json* json, std::string* md) {
+  *json = Json::array();
+  *md = "| experiment | controller | max \\|Δx1\\| [m] | max \\|Δu\\| [N] |\n|---|---|---|---|\n";
+  for (const char* e : {"e3", "e4"}) {
+    for (const char* c : {"sappc", "gppc"}) {
+      const TraceTable a((out / "runs" / PaperRunId(e, c, "mujoco", "") / "trace.csv").string());
+      const TraceTable b((out / "runs" / PaperRunId(e, c, "ode", "") / "trace.csv").string());
+      const auto &ax = a.Column("x1"), &bx = b.Column("x1");
+      const auto &au = a.Column(OutputRole::kApplied), &bu = b.Column(OutputRole::kApplied);
+      double dx = 0, du = 0;
+      for (size_t i = 0; i < std::min(a.rows(), b.rows()); ++i) {
+        dx = std::max(dx, std::abs(ax[i] - bx[i]));
+        du = std::max(du, std::abs(au[i] - bu[i]));
+      }
+      json->push_back({{"experiment", e}, {"controller", c}, {"max_abs_dx1", dx}, {"max_abs_du", du}});
+      *md += std::string("| ") + e + " | " + c + " | " + General(dx) + " | " + General(du) + " |\n";
+    }
   }
-  return NAN;
-}
-
-std::string Fixed(double x, int digits) {
-  if (!std::isfinite(x)) return "–";
-  char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), "%.*f", digits, x);
-  return buffer;
-}
-
-std::string General(double x) {
-  if (!std::isfinite(x)) return "–";
-  char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), "%.3g", x);
-  return buffer;
-}
-
-// The x1 and u columns of a trace.csv.
-std::vector<std::vector<double>> ReadColumns(const fs::path& trace, const std::vector<std::string>& names) {
-  std::ifstream in(trace);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> header;
-  std::stringstream hs(line);
-  for (std::string cell; std::getline(hs, cell, ',');) header.push_back(cell);
-  std::vector<int> index;
-  for (const auto& n : names) index.push_back(static_cast<int>(std::find(header.begin(), header.end(), n) - header.begin()));
-  std::vector<std::vector<double>> columns(names.size());
-  while (std::getline(in, line)) {
-    std::vector<double> row;
-    std::stringstream rs(line);
-    for (std::string cell; std::getline(rs, cell, ',');) row.push_back(std::strtod(cell.c_str(), nullptr));
-    for (size_t i = 0; i < index.size(); ++i) columns[i].push_back(row[index[i]]);
-  }
-  return columns;
-}
-
-// Thrown when the stop flag ends the paper between or inside runs.
-struct PaperInterrupted {};
-
-class PaperRunner {
- public:
-  explicit PaperRunner(const PaperOptions& options) : options_(options) {}
-
-  PaperRun Run(const std::string& experiment, const std::string& controller, const std::string& engine,
-               std::vector<std::string> sets, double x0, const std::string& id) {
-    std::vector<std::string> all = EngineSets(engine);
-    all.insert(all.end(), sets.begin(), sets.end());
-    all.push_back("initial.x1=" + FormatDouble(x0));
-    PreparedRun run = PrepareRun(Scenario(experiment, controller), all);
-    const std::string dir = (fs::path(options_.out_dir) / "runs" / id).string();
-    PrepareOutputFolder(dir, true);
-    if (Stopped()) throw PaperInterrupted{};
-    PaperRun r{id, experiment, controller, engine, x0, ExecuteRun(run, dir, options_.stop).metrics, 0};
-    if (r.metrics.status == RunStatus::kInterrupted) throw PaperInterrupted{};
-    r.psi_inf = run.options.settling_band;
-    return r;
-  }
-
-  // Status of one E2 run from x1(0) = x0 (no files written).
-  RunStatus Survives(const std::string& controller, double x0) {
-    PreparedRun run = PrepareRun(Scenario("e2", controller), {"initial.x1=" + FormatDouble(x0)});
-    const RunStatus status = SimulatePrepared(run, nullptr, options_.stop).status;
-    if (status == RunStatus::kInterrupted) throw PaperInterrupted{};
-    return status;
-  }
-
-  bool Stopped() const { return options_.stop != nullptr && options_.stop->load(); }
-
-  std::string Scenario(const std::string& experiment, const std::string& controller) const {
-    return (fs::path(options_.scenario_dir) / (experiment + "_" + controller + ".yaml")).string();
-  }
-
- private:
-  const PaperOptions& options_;
-};
-
-struct Scan {
-  std::vector<std::pair<double, RunStatus>> grid;
-  double largest_survived = NAN;   // on the grid, below the first failure
-  double limit = NAN;              // bisection between it and the first failure
-  bool monotone = true;            // no survival above the first failure on the grid
-};
-
-// E2: x1(0) = 1, 2, …, 20 m (x2(0) = 0), then bisection to 1/256 m inside the first failing step.
-Scan ScanE2(PaperRunner& runner, const std::string& controller) {
-  Scan scan;
-  double first_failure = NAN;
-  for (int x = 1; x <= 20; ++x) {
-    const RunStatus status = runner.Survives(controller, x);
-    scan.grid.emplace_back(x, status);
-    if (status != RunStatus::kOk && std::isnan(first_failure)) first_failure = x;
-    if (status == RunStatus::kOk && !std::isnan(first_failure)) scan.monotone = false;
-    if (status == RunStatus::kOk && std::isnan(first_failure)) scan.largest_survived = x;
-  }
-  if (std::isnan(first_failure)) return scan;
-  double lo = std::isnan(scan.largest_survived) ? 0.0 : scan.largest_survived, hi = first_failure;
-  for (int i = 0; i < 8; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (runner.Survives(controller, mid) == RunStatus::kOk ? lo : hi) = mid;
-  }
-  scan.limit = lo;
-  return scan;
 }
 
 Json RunJson(const PaperRun& r) {
@@ -156,14 +97,14 @@ Json RunJson(const PaperRun& r) {
   j["x1_0"] = r.x0;
   j["status"] = ToString(m.status);
   j["failure_time"] = m.failure_time ? Json(*m.failure_time) : Json(nullptr);
-  j["max_e_over_P"] = Number(m.max_e_over_P);
+  j["max_e_over_P"] = JsonNumber(m.max_e_over_P);
   j["settling_band"] = m.settling_band;
   j["settling_time"] = m.settling_time ? Json(*m.settling_time) : Json(nullptr);
   j["peak_abs_u"] = m.peak_abs_u;
-  j["peak_abs_v"] = Number(m.peak_abs_v);
+  j["peak_abs_v"] = JsonNumber(m.peak_abs_v);
   j["time_saturated_s"] = m.saturated_fraction * m.end_time;
-  j["iae"] = Number(m.iae);
-  j["final_delta"] = Number(FinalSignal(m, "delta"));
+  j["iae"] = JsonNumber(m.iae);
+  j["final_delta"] = JsonNumber(FinalValue(m, OutputRole::kDecayRate));
   return j;
 }
 
@@ -174,184 +115,87 @@ std::string RunRow(const PaperRun& r) {
   return "| " + r.experiment + " | " + r.controller + " | " + r.engine + " | " + General(r.x0) + " | " + status + " | " +
          Fixed(m.max_e_over_P, 3) + " | " + (m.settling_time ? Fixed(*m.settling_time, 3) : "–") + " | " +
          General(m.peak_abs_u) + " | " + Fixed(m.saturated_fraction * m.end_time, 3) + " | " + General(m.iae) + " | " +
-         General(FinalSignal(m, "delta")) + " |\n";
+         General(FinalValue(m, OutputRole::kDecayRate)) + " |\n";
 }
 
-const PaperRun& Find(const std::vector<PaperRun>& runs, const std::string& id) {
-  for (const auto& r : runs) {
-    if (r.id == id) return r;
-  }
-  throw std::logic_error("no paper run " + id);
+// What each engine is, as the E3 runs were configured.
+std::string EnginesText(const std::vector<PaperRun>& runs) {
+  const PaperRun& mj = FindPaperRun(runs, PaperRunId("e3", "sappc", "mujoco", ""));
+  const PaperRun& ode = FindPaperRun(runs, PaperRunId("e3", "sappc", "ode", ""));
+  const PaperRun& cont = FindPaperRun(runs, PaperRunId("e3", "sappc", "ode-continuous", ""));
+  const double abs_tol = cont.Number("ode.abs_tol"), rel_tol = cont.Number("ode.rel_tol");
+  const std::string tolerance = abs_tol == rel_tol ? "tolerance " + General(abs_tol)
+                                                   : "tolerances abs " + General(abs_tol) + ", rel " + General(rel_tol);
+  const std::string integrator = cont.Text("ode.integrator") == "cvode" ? "CVODE BDF" : "Dormand–Prince";
+  bool band_is_psi_inf = true;
+  for (const auto& r : runs) band_is_psi_inf = band_is_psi_inf && r.metrics.settling_band == r.Number("controller.psi_inf");
+  return "Engines: `mujoco` (MJCF model, " + mj.Text("physics.integrator") + " " + Milliseconds(mj.Number("physics.timestep")) +
+         "), `ode` (reference Dormand–Prince, the same sampled loop, " + Milliseconds(ode.Number("control_period")) +
+         " zero-order hold), `ode-continuous` (control inside the integrator, no hold; " + integrator + ", " + tolerance +
+         "). Settling is into the " + (band_is_psi_inf ? "Ψ∞ band" : "outputs.settling_band of each scenario") +
+         "; time saturated is |v| > ū.\n\n";
 }
 
-}  // namespace
+std::string ScanLine(const char* name, const Scan& s) {
+  std::string line = std::string("- ") + name + ": " + Fixed(s.limit, 3) + " m (grid 1…" + std::to_string(Scan::kScanMax) +
+                     " m: survives up to " + Fixed(s.largest_survived, 0) + " m";
+  return line + (s.monotone ? ")\n" : "; not monotone on the grid)\n");
+}
 
-namespace {
+std::string PaperMarkdown(const PaperResults& r, const std::string& cross_md, const std::vector<Claim>& claims, double wall) {
+  std::string md = "# The paper's experiments, reproduced by `ppcbed paper`\n\n";
+  md += "Every run's trace, summary and resolved scenario are under `runs/<id>/`. " + EnginesText(r.runs);
+  md += "| exp. | controller | engine | x1(0) | status | max \\|e\\|/P | settling [s] | peak \\|u\\| | time saturated [s] | IAE | final δ |\n";
+  md += "|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& run : r.runs) md += RunRow(run);
+  md += "\n## E2: largest x1(0) each controller survives (x2(0) = " +
+        General(FindPaperRun(r.runs, PaperRunId("e2", "sappc", "ode", "1")).Number("initial.x2")) + ")\n\n";
+  md += ScanLine("sappc", r.scan_sappc) + ScanLine("gppc", r.scan_gppc);
+  md += "\n## Engines compared (same controller, same " +
+        Milliseconds(FindPaperRun(r.runs, PaperRunId("e3", "sappc", "ode", "")).Number("control_period")) +
+        " sampled loop)\n\n" + cross_md;
+  md += "\n## The paper's claims, as measured\n\n";
+  for (const auto& c : claims) md += "- **" + c.claim + "** — " + (c.holds ? "holds" : "does not hold") + ": " + c.evidence + "\n";
+  md += "\nWall time of the whole command: " + FormatFixed(wall, 2) + " s.\n";
+  return md;
+}
 
-int RunExperiments(const PaperOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
-  const fs::path out(options.out_dir);
-  for (const char* name : {"paper.md", "paper.json"}) {
-    if (fs::exists(out / name) && !options.force) {
-      throw std::runtime_error("output folder '" + options.out_dir + "' already holds a paper run (" + name +
-                               "); choose another --out or pass --force");
-    }
-    fs::remove(out / name);  // --force: an interrupted paper must not leave the old one beside new runs
-  }
-  fs::create_directories(out / "runs");
-  PaperRunner runner(options);
-  std::vector<PaperRun> runs;
-  auto id = [](const std::string& e, const std::string& c, const std::string& engine, const std::string& x) {
-    return e + "_" + c + "_" + engine + (x.empty() ? "" : "_x" + x);
-  };
-
-  // E1: the paper gives no initial errors; these span 10 to 200 Ψ∞ (odd-symmetric plant).
-  const std::vector<double> e1_errors = {0.5, 1, 2, 5, 10};
-  for (double e0 : e1_errors) {
-    for (const char* c : {"sappc", "gppc"}) {
-      for (const char* engine : {"ode", "ode-continuous"}) {
-        runs.push_back(runner.Run("e1", c, engine, {}, e0, id("e1", c, engine, FormatDouble(e0))));
-      }
-    }
-  }
-  // E2: scan, then the default state and the proposed controller's limit for both.
-  const Scan scan_sappc = ScanE2(runner, "sappc"), scan_gppc = ScanE2(runner, "gppc");
-  std::vector<double> e2_states = {1.0};
-  if (std::isfinite(scan_sappc.limit)) e2_states.push_back(std::floor(scan_sappc.limit * 100) / 100);
-  for (double x0 : e2_states) {
-    for (const char* c : {"sappc", "gppc"}) {
-      for (const char* engine : {"ode", "ode-continuous"}) {
-        runs.push_back(runner.Run("e2", c, engine, {}, x0, id("e2", c, engine, FormatDouble(x0))));
-      }
-    }
-  }
-  // E3/E4: the MSD on MuJoCo and on the reference engine.
-  for (const char* e : {"e3", "e4"}) {
-    const double x0 = std::string(e) == "e3" ? 0.6 : -0.6;
-    for (const char* c : {"sappc", "gppc"}) {
-      for (const char* engine : {"mujoco", "ode", "ode-continuous"}) {
-        runs.push_back(runner.Run(e, c, engine, {}, x0, id(e, c, engine, "")));
-      }
-    }
-  }
-
-  // Engines compared on the same sampled loop.
-  Json cross = Json::array();
-  std::string cross_md = "| experiment | controller | max \\|Δx1\\| [m] | max \\|Δu\\| [N] |\n|---|---|---|---|\n";
-  for (const char* e : {"e3", "e4"}) {
-    for (const char* c : {"sappc", "gppc"}) {
-      const auto a = ReadColumns(out / "runs" / id(e, c, "mujoco", "") / "trace.csv", {"x1", "u"});
-      const auto b = ReadColumns(out / "runs" / id(e, c, "ode", "") / "trace.csv", {"x1", "u"});
-      double dx = 0, du = 0;
-      for (size_t i = 0; i < std::min(a[0].size(), b[0].size()); ++i) {
-        dx = std::max(dx, std::abs(a[0][i] - b[0][i]));
-        du = std::max(du, std::abs(a[1][i] - b[1][i]));
-      }
-      cross.push_back({{"experiment", e}, {"controller", c}, {"max_abs_dx1", dx}, {"max_abs_du", du}});
-      cross_md += std::string("| ") + e + " | " + c + " | " + General(dx) + " | " + General(du) + " |\n";
-    }
-  }
-
-  // The claims, as measured here.
-  Json claims = Json::array();
-  std::string claims_md;
-  auto claim = [&](const std::string& name, bool holds, const std::string& evidence) {
-    claims.push_back({{"claim", name}, {"holds", holds}, {"evidence", evidence}});
-    claims_md += "- **" + name + "** — " + (holds ? "holds" : "does not hold") + ": " + evidence + "\n";
-  };
-  {
-    bool holds = true;
-    std::string evidence;
-    for (const auto& r : runs) {
-      if ((r.experiment == "e3" || r.experiment == "e4") && r.controller == "sappc") {
-        const bool ok = r.metrics.status == RunStatus::kOk && r.metrics.max_e_over_P < 1 && r.metrics.peak_abs_u <= 20;
-        holds = holds && ok;
-        evidence += r.id + " max|e|/P " + Fixed(r.metrics.max_e_over_P, 3) + "; ";
-      }
-    }
-    claim("Theorem 3 (E3/E4): |e| < P, bounded signals, |u| ≤ ū", holds, evidence);
-  }
-  {
-    bool holds = true;
-    std::string evidence;
-    for (const auto& r : runs) {
-      if (r.controller != "sappc" || r.metrics.status != RunStatus::kOk) continue;
-      const double d = FinalSignal(r.metrics, "delta");
-      holds = holds && d > 0 && std::isfinite(d);
-    }
-    evidence = "final δ > 0 and finite in every completed sappc run (per-update check: ctest PaperMsdTest)";
-    claim("Theorem 2: δ(t) > 0 for t > 0 and bounded", holds, evidence);
-  }
-  {
-    bool holds = true;
-    std::string evidence;
-    for (double e0 : e1_errors) {
-      const PaperRun& p = Find(runs, id("e1", "sappc", "ode-continuous", FormatDouble(e0)));
-      const PaperRun& g = Find(runs, id("e1", "gppc", "ode-continuous", FormatDouble(e0)));
-      holds = holds && p.metrics.peak_abs_u < g.metrics.peak_abs_u;
-      evidence += "e0 = " + General(e0) + ": " + General(p.metrics.peak_abs_u) + " vs " + General(g.metrics.peak_abs_u) + " N; ";
-    }
-    claim("E1: lower input peak than the fixed δ = 0.01 for the same initial error", holds, evidence);
-  }
-  {
-    const bool holds = std::isfinite(scan_sappc.limit) && (!std::isfinite(scan_gppc.limit) || scan_sappc.limit > scan_gppc.limit);
-    claim("E2: an initial state the fixed δ = 0.05 cannot handle that the proposed controller handles", holds,
-          "largest x1(0) survived: sappc " + Fixed(scan_sappc.limit, 3) + " m, gppc " + Fixed(scan_gppc.limit, 3) +
-              " m (x2(0) = 0, bisection to 1/256 m)");
-  }
-  {
-    const PaperRun& p = Find(runs, id("e3", "sappc", "mujoco", ""));
-    const PaperRun& g = Find(runs, id("e3", "gppc", "mujoco", ""));
-    const bool holds = p.metrics.settling_time && g.metrics.settling_time && *p.metrics.settling_time < *g.metrics.settling_time;
-    claim("E3: the proposed converges faster than the fixed δ = 3", holds,
-          "settling into Ψ∞ = 0.01 m: " + (p.metrics.settling_time ? Fixed(*p.metrics.settling_time, 3) : "never") + " s vs " +
-              (g.metrics.settling_time ? Fixed(*g.metrics.settling_time, 3) : "never") + " s (MuJoCo)");
-  }
-  {
-    const PaperRun& p = Find(runs, id("e4", "sappc", "mujoco", ""));
-    const PaperRun& g = Find(runs, id("e4", "gppc", "mujoco", ""));
-    const bool holds = p.metrics.iae < g.metrics.iae;
-    claim("E4 (e(0) = 0): the proposed tracks tighter than the fixed δ = 3", holds,
-          "both stay inside the 0.01 m band from t = 0 (settling 0); IAE " + General(p.metrics.iae) + " vs " +
-              General(g.metrics.iae) + " m·s, final δ " + General(FinalSignal(p.metrics, "delta")) + " vs 3");
-  }
-
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+Json PaperJson(const PaperResults& r, const Json& cross, const std::vector<Claim>& claims, double wall) {
   Json paper;
   paper["wall_time_s"] = wall;
   Json run_list = Json::array();
-  for (const auto& r : runs) run_list.push_back(RunJson(r));
+  for (const auto& run : r.runs) run_list.push_back(RunJson(run));
   paper["runs"] = run_list;
   auto scan_json = [](const Scan& s) {
     Json grid = Json::array();
     for (const auto& [x, status] : s.grid) grid.push_back({{"x1_0", x}, {"status", ToString(status)}});
-    return Json{{"grid", grid}, {"largest_survived_on_grid", Number(s.largest_survived)}, {"limit", Number(s.limit)},
-                {"monotone", s.monotone}};
+    return Json{{"grid", grid}, {"largest_survived_on_grid", JsonNumber(s.largest_survived)},
+                {"limit", JsonNumber(s.limit)}, {"monotone", s.monotone}};
   };
-  paper["e2_scan"] = {{"sappc", scan_json(scan_sappc)}, {"gppc", scan_json(scan_gppc)}};
+  paper["e2_scan"] = {{"sappc", scan_json(r.scan_sappc)}, {"gppc", scan_json(r.scan_gppc)}};
   paper["cross_engine"] = cross;
-  paper["claims"] = claims;
+  Json claim_list = Json::array();
+  for (const auto& c : claims) claim_list.push_back({{"claim", c.claim}, {"holds", c.holds}, {"evidence", c.evidence}});
+  paper["claims"] = claim_list;
+  return paper;
+}
 
-  std::string md = "# The paper's experiments, reproduced by `ppcbed paper`\n\n";
-  md += "Every run's trace, summary and resolved scenario are under `runs/<id>/`. Engines: `mujoco` (MJCF model, RK4 "
-        "1 ms), `ode` (reference Dormand–Prince, the same sampled loop, 1 ms zero-order hold), `ode-continuous` "
-        "(control inside the integrator, no hold; CVODE BDF, tolerance 1e-10). Settling is into the Ψ∞ band; time saturated is |v| > ū.\n\n";
-  md += "| exp. | controller | engine | x1(0) | status | max \\|e\\|/P | settling [s] | peak \\|u\\| | time saturated [s] | IAE | final δ |\n";
-  md += "|---|---|---|---|---|---|---|---|---|---|---|\n";
-  for (const auto& r : runs) md += RunRow(r);
-  md += "\n## E2: largest x1(0) each controller survives (x2(0) = 0)\n\n";
-  auto scan_md = [](const char* name, const Scan& s) {
-    std::string line = std::string("- ") + name + ": " + Fixed(s.limit, 3) + " m (grid 1…20 m: survives up to " +
-                       Fixed(s.largest_survived, 0) + " m";
-    return line + (s.monotone ? ")\n" : "; not monotone on the grid)\n");
-  };
-  md += scan_md("sappc", scan_sappc) + scan_md("gppc", scan_gppc);
-  md += "\n## Engines compared (same controller, same 1 ms sampled loop)\n\n" + cross_md;
-  md += "\n## The paper's claims, as measured\n\n" + claims_md;
-  char wall_text[64];
-  std::snprintf(wall_text, sizeof(wall_text), "%.2f", wall);
-  md += std::string("\nWall time of the whole command: ") + wall_text + " s.\n";
-  WriteFileAtomically((out / "paper.json").string(), paper.dump(2) + "\n");
+int RunExperiments(const PaperOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  const fs::path out(options.out_dir);
+  // --force: an interrupted paper must not leave the old one beside new runs.
+  ClaimOutputFolder(options.out_dir, {"paper.md", "paper.json"}, options.force, "a paper run",
+                    "choose another --out or pass --force");
+  fs::create_directories(out / "runs");
+  PaperRunner runner(options);
+  const PaperResults results = RunAll(runner);
+  Json cross;
+  std::string cross_md;
+  CompareEngines(out, &cross, &cross_md);
+  const std::vector<Claim> claims = EvaluateClaims(results.runs, kE1Errors, results.scan_sappc, results.scan_gppc);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const std::string md = PaperMarkdown(results, cross_md, claims, wall);
+  WriteFileAtomically((out / "paper.json").string(), PaperJson(results, cross, claims, wall).dump(2) + "\n");
   WriteFileAtomically((out / "paper.md").string(), md);
   std::cout << md << "\n" << (out / "paper.md").string() << "\n" << (out / "paper.json").string() << "\n";
   return 0;
@@ -367,6 +211,19 @@ int RunPaper(const PaperOptions& options) {
               << ", paper.md and paper.json were not written\n";
     return 130;
   }
+}
+
+Subcommand AddPaperCommand(CLI::App& app) {
+  auto o = std::make_shared<PaperOptions>();
+  o->scenario_dir = (fs::path(PPCBED_SOURCE_DIR) / "scenarios" / "paper").string();
+  CLI::App* paper = app.add_subcommand("paper", "run the paper's experiments E1-E4 on both engines and compare");
+  paper->add_option("--out", o->out_dir, "output folder (default runs/paper)");
+  paper->add_option("--scenarios", o->scenario_dir, "folder with e1_sappc.yaml … e4_gppc.yaml");
+  paper->add_flag("--force", o->force, "replace a paper run already in the output folder");
+  return {paper, [o] {
+            o->stop = CatchStopSignals();
+            return RunPaper(*o);
+          }};
 }
 
 }  // namespace ppcbed

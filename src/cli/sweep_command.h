@@ -1,5 +1,5 @@
-// `ppcbed sweep` and `ppcbed sweep-merge`: closed-loop runs over a grid of scenario keys, in
-// parallel, one row per run in sweep.csv, heat maps per controller and metric.
+// `ppcbed sweep`: closed-loop runs over a grid of scenario keys, in parallel, one row per run
+// in sweep.csv (sweep_rows.h), heat maps per controller and metric, sweep.json.
 //
 // Rows are written in grid order whatever the thread count, so sweep.csv is identical for any
 // --threads and, after sweep-merge, for any sharding. A run that violates its funnel or
@@ -27,12 +27,9 @@ struct SweepOptions {
   const std::atomic<bool>* stop = nullptr;
 };
 
-// Exit code: 0 complete, 130 interrupted. Throws ConfigError / std::runtime_error for bad
-// input (the grid, the scenario at the first point, the output folder).
+// Exit code: 0 complete, 130 interrupted. Throws ConfigError / InputError for bad input (the
+// grid, the scenario at the first point, the output folder), IoError when sweep.csv cannot be
+// written.
 int RunSweep(const SweepOptions& options);
-
-// Joins shard folders into `out_dir`: checks that they describe the same sweep and that no
-// index is missing or duplicated, writes sweep.csv, sweep.json and the heat maps.
-int MergeSweeps(const std::vector<std::string>& shard_dirs, const std::string& out_dir, bool force);
 
 }  // namespace ppcbed

@@ -115,7 +115,7 @@ TEST(RunFailuresTest, SigintDuringPaperKeepsTheRunsAndWritesNoPaper) {
 
 TEST(RunFailuresTest, UnwritableOutputFolderIsNamed) {
   const Result r = Ppcbed("run " + SourcePath("scenarios/msd_pd.yaml") + " --out /proc/ppcbed_cannot_write_here");
-  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.code, 5);  // an I/O failure (exit_codes.h), not bad input
   EXPECT_NE(r.output.find("/proc/ppcbed_cannot_write_here"), std::string::npos) << r.output;
 }
 
@@ -180,7 +180,7 @@ TEST(RunFailuresTest, FullDiskIsAClearErrorAndNoSummaryClaimsCompletion) {
   int status = 0;
   waitpid(child, &status, 0);
   ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 2) << errors;
+  EXPECT_EQ(WEXITSTATUS(status), 5) << errors;  // an I/O failure, not bad input
   EXPECT_NE(errors.find("disk full?"), std::string::npos) << errors;
   EXPECT_FALSE(fs::exists(out / "summary.json"));
   EXPECT_FALSE(fs::exists(out / "trace.csv"));

@@ -10,6 +10,7 @@
 
 #include "config_error.h"
 #include "sweep_command.h"
+#include "sweep_merge_command.h"
 #include "sweep_grid.h"
 #include "test_support.h"
 

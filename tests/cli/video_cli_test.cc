@@ -7,7 +7,7 @@
 
 #include <filesystem>
 
-#include "commands.h"
+#include "cli_app.h"
 #include "osmesa_context.h"
 #include "test_support.h"
 

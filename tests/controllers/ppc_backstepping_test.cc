@@ -85,7 +85,7 @@ TEST(PpcBacksteppingTest, ParameterEstimateStaysInTheBallWhenDrivenToTheBound) {
   const PpcBackstepping controller(p, 2);
   std::mt19937 rng(7);
   std::normal_distribution<double> noise(0, 1);
-  Eigen::VectorXd s = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(controller.state_names().size()));
+  Eigen::VectorXd s = Eigen::VectorXd::Zero(controller.states().size());
   double max_norm = 0;
   for (int k = 0; k < 20000; ++k) {
     const Eigen::Vector2d tau(5 + noise(rng), 3 + noise(rng));  // keeps pushing outward
@@ -117,13 +117,13 @@ TEST_P(LyapunovIdentityTest, VDotEqualsMinusSumOfCkZkSquared) {
   ref_spec.omega = 2 * M_PI;
   ref_spec.b = -0.2;
   const Signal reference(ref_spec);
-  const auto names = controller.signal_names();
+  const auto names = controller.signals().names();
   const auto index = [&](const std::string& n) { return std::find(names.begin(), names.end(), n) - names.begin(); };
   const int z1i = index("z1"), z2i = index("z2");
   const Eigen::Matrix2d gamma_inv = p.gamma.inverse();
 
   ControlOutput out;
-  out.state_dot.resize(static_cast<Eigen::Index>(controller.state_names().size()));
+  out.state_dot.resize(controller.states().size());
   out.signals.resize(static_cast<Eigen::Index>(names.size()));
   auto evaluate = [&](double t, const Eigen::Vector2d& x, const Eigen::VectorXd& s) {
     ControlContext c;

@@ -21,7 +21,19 @@ using testing::Slurp;
 using testing::SourcePath;
 using testing::TempOut;
 
-const std::vector<std::string> kColumns = {"t", "x1", "x2", "yd", "e", "v", "u", "P", "delta"};
+// t, x1, x2, yd, e, v, u, P, delta: the columns of a sappc-like run, by role.
+OutputLayout Columns() {
+  OutputLayout c;
+  c.Add(OutputRole::kTime, "s");
+  c.AddState("m");
+  c.AddState("m/s");
+  for (OutputRole role : {OutputRole::kReference, OutputRole::kError, OutputRole::kCommand, OutputRole::kApplied,
+                          OutputRole::kFunnel, OutputRole::kDecayRate}) {
+    c.Add(role, "-");
+  }
+  return c;
+}
+const OutputLayout kColumns = Columns();
 
 void Feed(TraceFeed* feed, double until, bool slowly) {
   feed->Begin(kColumns);

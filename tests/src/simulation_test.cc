@@ -41,10 +41,12 @@ class ScriptedController final : public Controller {
  public:
   double gain = 1.0, damping = 2.0, funnel_width = INFINITY;
   double nan_at = INFINITY;
+  ScriptedController() {
+    states_.Add("clock", "s");
+    signals_.Add("clock", "s");
+    signals_.Add(OutputRole::kFunnel, "[x1]");
+  }
   std::string name() const override { return "scripted"; }
-  std::vector<std::string> state_names() const override { return {"clock"}; }
-  std::vector<std::string> signal_names() const override { return {"clock", "P"}; }
-  int funnel_signal() const override { return 1; }
   Eigen::VectorXd InitialState(const ControlContext&) const override { return Eigen::VectorXd::Zero(1); }
   void Evaluate(const ControlContext& c, const Eigen::VectorXd& s, ControlOutput* out) const override {
     const double e = c.x[0] - c.reference.value[0];

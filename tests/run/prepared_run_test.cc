@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "config_error.h"
-#include "run_outputs.h"
+#include "run_folder.h"
 #include "test_support.h"
 
 namespace ppcbed {

@@ -33,6 +33,10 @@ struct PreparedRun {
 PreparedRun PrepareRun(const std::string& scenario_file, const std::vector<std::string>& overrides,
                        ModelCache* cache = nullptr);
 
+// The `controller:` section of `root` built for a plant of order `plant_order`, then every key
+// of the scenario checked as used. Throws ConfigError.
+std::unique_ptr<Controller> MakeScenarioController(YamlSection& root, int plant_order);
+
 // Runs the prepared closed loop with the engine and mode the scenario names (sampled loop, or
 // the continuous-time loop for `ode.continuous: true`).
 RunMetrics SimulatePrepared(PreparedRun& run, TraceSink* trace, const std::atomic<bool>* stop = nullptr);

@@ -76,6 +76,13 @@ double BuildOdePlant(PreparedRun* run, YamlSection& root) {
 
 }  // namespace
 
+std::unique_ptr<Controller> MakeScenarioController(YamlSection& root, int plant_order) {
+  YamlSection section = root.Section("controller", true);
+  std::unique_ptr<Controller> controller = MakeController(section, plant_order);
+  root.RejectUnknownKeys();
+  return controller;
+}
+
 PreparedRun PrepareRun(const std::string& scenario_file, const std::vector<std::string>& overrides,
                        ModelCache* cache) {
   PreparedRun run;
@@ -86,14 +93,12 @@ PreparedRun PrepareRun(const std::string& scenario_file, const std::vector<std::
   const Scenario& s = run.scenario;
   const double control_period = s.engine == "ode" ? BuildOdePlant(&run, root) : BuildMujocoPlant(&run, root, cache);
 
-  YamlSection controller = root.Section("controller", true);
-  run.controller = MakeController(controller, run.plant->order());
+  run.controller = MakeScenarioController(root, run.plant->order());
   run.controller_name = run.controller->name();
-  root.RejectUnknownKeys();
 
   run.options.duration = s.duration;
   run.options.control_period = control_period;
-  run.options.x0 = run.plant->order() == 1 ? Eigen::VectorXd::Constant(1, s.x1) : Eigen::VectorXd(Eigen::Vector2d(s.x1, s.x2));
+  run.options.x0 = s.InitialState(run.plant->order());
   run.options.reference = s.reference;
   run.options.settling_band = s.settling_band;
   run.options.divergence_limit = s.divergence_limit;

@@ -7,12 +7,11 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <map>
-#include <sstream>
 #include <stdexcept>
 
 #include "plot_panel.h"
+#include "summary_json.h"
+#include "trace_reader.h"
 
 namespace ppcbed {
 namespace fs = std::filesystem;
@@ -21,26 +20,6 @@ namespace {
 
 constexpr int kWidth = 2400, kPanelHeight = 520, kLeft = 200, kRight = 80, kTop = 170, kGap = 130;
 const cv::Scalar kInk(30, 30, 30), kWhite(255, 255, 255);
-
-std::map<std::string, std::vector<double>> ReadTrace(const fs::path& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot read '" + path.string() + "'");
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> names;
-  std::stringstream hs(line);
-  for (std::string cell; std::getline(hs, cell, ',');) names.push_back(cell);
-  std::map<std::string, std::vector<double>> columns;
-  while (std::getline(in, line)) {
-    std::stringstream rs(line);
-    size_t i = 0;
-    for (std::string cell; std::getline(rs, cell, ',') && i < names.size(); ++i) {
-      columns[names[i]].push_back(std::strtod(cell.c_str(), nullptr));
-    }
-  }
-  if (columns["t"].empty()) throw std::runtime_error("'" + path.string() + "' has no rows to plot");
-  return columns;
-}
 
 // The plotting rectangle of panel `index` (stacked, one time axis).
 cv::Rect PanelArea(int index) {
@@ -58,24 +37,23 @@ double MaxAbs(const std::vector<double>& v) {
 }  // namespace
 
 void PlotRun(const std::string& run_dir, const std::string& out_png) {
-  auto columns = ReadTrace(fs::path(run_dir) / "trace.csv");
-  std::ifstream summary_in(fs::path(run_dir) / "summary.json");
-  if (!summary_in) throw std::runtime_error("no summary.json in '" + run_dir + "'");
-  const nlohmann::json summary = nlohmann::json::parse(summary_in);
+  const TraceTable trace((fs::path(run_dir) / "trace.csv").string());
+  const Json summary = ReadJsonFile((fs::path(run_dir) / "summary.json").string());
+  const auto column = [&](OutputRole role) -> const std::vector<double>& { return trace.Column(role); };
   const double u_max = summary["input_limit"].is_number() ? summary["input_limit"].get<double>() : INFINITY;
   // Hershey fonts are ASCII only.
   const std::string title = summary.value("controller", "?") + " | " +
                             fs::path(summary.value("scenario", "")).filename().string() + " | status " +
                             summary.value("status", "?");
-  const std::vector<double>& t = columns["t"];
+  const std::vector<double>& t = column(OutputRole::kTime);
   const double t0 = t.front(), t1 = std::max(t.back(), t.front() + 1e-9);
-  const bool has_funnel = columns.count("P") > 0, has_delta = columns.count("delta") > 0;
+  const bool has_funnel = trace.Has(OutputRole::kFunnel), has_delta = trace.Has(OutputRole::kDecayRate);
   const int panels = 2 + (has_delta ? 1 : 0) + (has_funnel ? 1 : 0);
   cv::Mat image(kTop + panels * (kPanelHeight + kGap), kWidth, CV_8UC3, kWhite);
   cv::putText(image, title, {kLeft, 70}, cv::FONT_HERSHEY_SIMPLEX, 1.6, kInk, 3, cv::LINE_AA);
 
   // Error in its funnel. P(0) = ∞: the axis is set by |e|, P is clipped above it.
-  const double e_max = std::max(MaxAbs(columns["e"]), 1e-9);
+  const double e_max = std::max(MaxAbs(column(OutputRole::kError)), 1e-9);
   const double y = 1.3 * e_max;
   std::string funnel_title = "tracking error e = x1 - yd [m]";
   if (has_funnel) {
@@ -84,46 +62,46 @@ void PlotRun(const std::string& run_dir, const std::string& out_png) {
   PlotPanel error(&image, PanelArea(0), t0, t1, -y, y, funnel_title, 1.0);
   std::vector<std::pair<std::string, cv::Scalar>> legend = {{"e", Bgr(PlotColours::kError)}};
   if (has_funnel) {
-    error.Line(t, columns["P"], Bgr(PlotColours::kFunnel), 4);
-    error.Line(t, columns["P"], Bgr(PlotColours::kFunnel), 4, -1.0);
+    error.Line(t, column(OutputRole::kFunnel), Bgr(PlotColours::kFunnel), 4);
+    error.Line(t, column(OutputRole::kFunnel), Bgr(PlotColours::kFunnel), 4, -1.0);
     legend.push_back({"+-P", Bgr(PlotColours::kFunnel)});
   }
-  if (columns.count("p") > 0) {
-    error.Line(t, columns["p"], Bgr(PlotColours::kIndex), 3);
-    error.Line(t, columns["p"], Bgr(PlotColours::kIndex), 3, -1.0);
+  if (trace.Has(OutputRole::kFunnelIndex)) {
+    error.Line(t, column(OutputRole::kFunnelIndex), Bgr(PlotColours::kIndex), 3);
+    error.Line(t, column(OutputRole::kFunnelIndex), Bgr(PlotColours::kIndex), 3, -1.0);
     legend.push_back({"+-p", Bgr(PlotColours::kIndex)});
   }
-  error.Line(t, columns["e"], Bgr(PlotColours::kError), 4);
+  error.Line(t, column(OutputRole::kError), Bgr(PlotColours::kError), 4);
   error.Legend(legend);
 
   int index = 1;
   if (has_funnel) {
     // The same on a log scale, where the funnel's convergence to Psi_inf stays visible.
-    std::vector<double> abs_e = columns["e"];
+    std::vector<double> abs_e = column(OutputRole::kError);
     double smallest = INFINITY;
     for (double& v : abs_e) {
       v = std::abs(v);
       if (v > 0) smallest = std::min(smallest, v);
     }
-    const double lo = std::max(std::min(smallest, 0.1 * columns["P"].back()), 1e-12);
+    const double lo = std::max(std::min(smallest, 0.1 * column(OutputRole::kFunnel).back()), 1e-12);
     PlotPanel log_panel(&image, PanelArea(index++), t0, t1, lo, y, "|e| and P on a log scale [m]", 1.0, true);
-    log_panel.Line(t, columns["P"], Bgr(PlotColours::kFunnel), 4);
-    if (columns.count("p") > 0) log_panel.Line(t, columns["p"], Bgr(PlotColours::kIndex), 3);
+    log_panel.Line(t, column(OutputRole::kFunnel), Bgr(PlotColours::kFunnel), 4);
+    if (trace.Has(OutputRole::kFunnelIndex)) log_panel.Line(t, column(OutputRole::kFunnelIndex), Bgr(PlotColours::kIndex), 3);
     log_panel.Line(t, abs_e, Bgr(PlotColours::kError), 3);
     std::vector<std::pair<std::string, cv::Scalar>> log_legend = {{"|e|", Bgr(PlotColours::kError)},
                                                                   {"P", Bgr(PlotColours::kFunnel)}};
-    if (columns.count("p") > 0) log_legend.push_back({"p", Bgr(PlotColours::kIndex)});
+    if (trace.Has(OutputRole::kFunnelIndex)) log_legend.push_back({"p", Bgr(PlotColours::kIndex)});
     log_panel.Legend(log_legend);
   }
   if (has_delta) {
-    const double d_max = std::max(MaxAbs(columns["delta"]), 1e-9) * 1.15;
+    const double d_max = std::max(MaxAbs(column(OutputRole::kDecayRate)), 1e-9) * 1.15;
     PlotPanel delta(&image, PanelArea(index++), t0, t1, 0, d_max, "decay rate delta(t) [1/s]", 1.0);
-    delta.Line(t, columns["delta"], Bgr(PlotColours::kDelta), 4);
+    delta.Line(t, column(OutputRole::kDecayRate), Bgr(PlotColours::kDelta), 4);
     delta.Legend({{"delta", Bgr(PlotColours::kDelta)}});
   }
 
   // Inputs: the axis shows ±ū with room; a command beyond it is clipped and said so.
-  const double v_max = MaxAbs(columns["v"]);
+  const double v_max = MaxAbs(column(OutputRole::kCommand));
   const double limit = std::isfinite(u_max) ? 1.5 * u_max : 1.2 * std::max(v_max, 1e-9);
   std::string input_title = "commanded v and applied u [N]";
   if (v_max > limit) input_title += "  (|v| up to " + PlotPanel::Label(v_max) + " N, clipped)";
@@ -133,8 +111,8 @@ void PlotRun(const std::string& run_dir, const std::string& out_png) {
     input.Line(t, bound, Bgr(PlotColours::kLimit), 2);
     input.Line(t, bound, Bgr(PlotColours::kLimit), 2, -1.0);
   }
-  input.Line(t, columns["v"], Bgr(PlotColours::kCommand), 3);
-  input.Line(t, columns["u"], Bgr(PlotColours::kApplied), 4);
+  input.Line(t, column(OutputRole::kCommand), Bgr(PlotColours::kCommand), 3);
+  input.Line(t, column(OutputRole::kApplied), Bgr(PlotColours::kApplied), 4);
   input.Legend({{"v", Bgr(PlotColours::kCommand)}, {"u", Bgr(PlotColours::kApplied)}, {"+-u_max", Bgr(PlotColours::kLimit)}});
   cv::putText(image, "t [s]", {kWidth / 2, image.rows - 25}, cv::FONT_HERSHEY_SIMPLEX, 1.2, kInk, 2, cv::LINE_AA);
   WritePng(out_png, image);

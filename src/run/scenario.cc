@@ -119,6 +119,10 @@ void Scenario::Validate() const {
   video.Validate();
 }
 
+Eigen::VectorXd Scenario::InitialState(int order) const {
+  return order == 1 ? Eigen::VectorXd::Constant(1, x1) : Eigen::VectorXd(Eigen::Vector2d(x1, x2));
+}
+
 ScenarioDocument LoadScenarioDocument(const std::string& path, const std::vector<std::string>& overrides) {
   if (!std::filesystem::is_regular_file(path)) {
     throw ConfigError(path + ": scenario file does not exist or is not a file");

@@ -64,6 +64,8 @@ struct Scenario {
 
   // Throws ParameterError with the dotted key of the first bad value.
   void Validate() const;
+  // x(0) for a plant of order 1 or 2.
+  Eigen::VectorXd InitialState(int order) const;
 };
 
 // A scenario document with the origin of its text, after --set overrides.

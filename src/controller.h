@@ -2,12 +2,16 @@
 // controller is an immutable object; its internal state (integrator, θ̂, ξ, δ, …) belongs to
 // the caller, who integrates the derivative the controller returns. Reset, replay and
 // testing a controller at any state need nothing more.
+//
+// A controller declares, once, in its constructor: its internal state entries (`states_`) and
+// the signals it writes to the trace (`signals_`), each by name, unit and role
+// (output_layout.h). Evaluate writes output->signals[i] for each declared slot i.
 #pragma once
 
 #include <Eigen/Core>
 #include <string>
-#include <vector>
 
+#include "output_layout.h"
 #include "signals.h"
 
 namespace ppcbed {
@@ -20,29 +24,34 @@ struct ControlContext {
   double input_limit = 0.0;    // ū [N], read from the plant (the MJCF ctrlrange)
 };
 
-// What a controller returns at one control update. The loop sizes the vectors once.
+// What a controller returns at one control update. The loop sizes the vectors once
+// (state_dot: states().size(), signals: signals().size()).
 struct ControlOutput {
   double v = 0.0;                 // commanded input [N], before saturation
   Eigen::VectorXd state_dot;      // d/dt of the controller's internal state
-  Eigen::VectorXd signals;        // values of signal_names(), for the trace
-  // Set when the prescribed performance funnel is left (|e| ≥ P, i.e. |ζ| ≥ 1): the
-  // transformed error is undefined there and the run ends as "violated".
+  Eigen::VectorXd signals;        // the declared signals, for the trace
+  // Set by the controller when the prescribed performance funnel is left (|e| ≥ P, i.e.
+  // |ζ| ≥ 1): the transformed error is undefined there and the run ends as "violated". The
+  // loop clears it before every Evaluate; a controller only ever sets it.
   bool funnel_violated = false;
 };
+
+class Controller;
+
+// A ControlOutput with its vectors sized (and zeroed) for `controller`.
+ControlOutput SizedOutput(const Controller& controller);
 
 class Controller {
  public:
   virtual ~Controller() = default;
 
-  // Registry name (e.g. "pd").
+  // Registry name (e.g. "pid").
   virtual std::string name() const = 0;
-  // Names of the internal state entries, in order; may be empty.
-  virtual std::vector<std::string> state_names() const = 0;
-  // Names of the signals written to the trace after the loop's own columns.
-  virtual std::vector<std::string> signal_names() const = 0;
-  // Index in signal_names() of the performance function P(t), or -1 when the controller
-  // has no funnel. The loop computes max |e|/P from it.
-  virtual int funnel_signal() const { return -1; }
+  // Internal state entries, in order; may be empty.
+  const OutputLayout& states() const { return states_; }
+  // Signals written to the trace after the loop's own columns. The loop computes max |e|/P
+  // from the kFunnel signal, when there is one.
+  const OutputLayout& signals() const { return signals_; }
 
   // Internal state at t = 0; may depend on the initial plant state (e.g. μ0 of the PIF).
   virtual Eigen::VectorXd InitialState(const ControlContext& context) const = 0;
@@ -52,6 +61,11 @@ class Controller {
   // Maps a state produced by a discrete integration step back into the set the continuous
   // law keeps invariant (‖θ̂‖ ≤ θM, δ ≥ 0, …). Default: no constraint.
   virtual void ProjectState(Eigen::VectorXd* /*state*/) const {}
+
+ protected:
+  // Filled by the derived constructor, never changed after it.
+  OutputLayout states_;
+  OutputLayout signals_;
 };
 
 }  // namespace ppcbed

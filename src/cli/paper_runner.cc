@@ -1,0 +1,108 @@
+#include "paper_runner.h"
+
+#include <cmath>
+#include <filesystem>
+
+#include "prepared_run.h"
+#include "run_folder.h"
+
+namespace ppcbed {
+namespace fs = std::filesystem;
+
+namespace {
+
+// Overrides that select an engine for a scenario written for either.
+std::vector<std::string> EngineSets(const std::string& engine) {
+  if (engine == "mujoco") return {"engine=mujoco"};
+  if (engine == "ode") return {"engine=ode", "ode.continuous=false"};
+  // CVODE (BDF): near the funnel's edge the continuous loop turns stiff (E2 baseline from 5.42 m).
+  return {"engine=ode", "ode.continuous=true", "ode.integrator=cvode"};
+}
+
+// The node at a dotted key, without inserting anything (const operator[]).
+YAML::Node Lookup(const YAML::Node& node, const std::string& dotted_key) {
+  if (!node.IsMap()) return YAML::Node();
+  const size_t dot = dotted_key.find('.');
+  const YAML::Node child = node[dotted_key.substr(0, dot)];
+  if (!child) return YAML::Node();
+  return dot == std::string::npos ? child : Lookup(child, dotted_key.substr(dot + 1));
+}
+
+}  // namespace
+
+double PaperRun::Number(const std::string& dotted_key) const {
+  const YAML::Node node = Lookup(resolved, dotted_key);
+  if (!node.IsScalar()) return NAN;
+  try {
+    return node.as<double>();
+  } catch (const YAML::Exception&) {
+    return NAN;
+  }
+}
+
+std::string PaperRun::Text(const std::string& dotted_key) const {
+  const YAML::Node node = Lookup(resolved, dotted_key);
+  return node.IsScalar() ? node.Scalar() : "";
+}
+
+std::string PaperRunner::ScenarioFile(const std::string& experiment, const std::string& controller) const {
+  return (fs::path(options_.scenario_dir) / (experiment + "_" + controller + ".yaml")).string();
+}
+
+PaperRun PaperRunner::Run(const std::string& experiment, const std::string& controller, const std::string& engine,
+                          double x0) {
+  std::vector<std::string> sets = EngineSets(engine);
+  sets.push_back("initial.x1=" + FormatDouble(x0));
+  PreparedRun run = PrepareRun(ScenarioFile(experiment, controller), sets);
+  const std::string x0_text = experiment == "e1" || experiment == "e2" ? FormatDouble(x0) : "";
+  PaperRun r{PaperRunId(experiment, controller, engine, x0_text), experiment, controller, engine, x0, {}, 0, {}};
+  const std::string dir = (fs::path(options_.out_dir) / "runs" / r.id).string();
+  PrepareOutputFolder(dir, true);
+  if (options_.stop != nullptr && options_.stop->load()) throw PaperInterrupted{};
+  r.metrics = ExecuteRun(run, dir, options_.stop).metrics;
+  if (r.metrics.status == RunStatus::kInterrupted) throw PaperInterrupted{};
+  r.input_limit = run.plant->input_limit();
+  r.resolved = YAML::Load(run.resolved_yaml);
+  return r;
+}
+
+RunStatus PaperRunner::Survives(const std::string& controller, double x0) {
+  PreparedRun run = PrepareRun(ScenarioFile("e2", controller), {"initial.x1=" + FormatDouble(x0)});
+  const RunStatus status = SimulatePrepared(run, nullptr, options_.stop).status;
+  if (status == RunStatus::kInterrupted) throw PaperInterrupted{};
+  return status;
+}
+
+std::string PaperRunId(const std::string& experiment, const std::string& controller, const std::string& engine,
+                       const std::string& x0_text) {
+  return experiment + "_" + controller + "_" + engine + (x0_text.empty() ? "" : "_x" + x0_text);
+}
+
+const PaperRun& FindPaperRun(const std::vector<PaperRun>& runs, const std::string& id) {
+  for (const auto& r : runs) {
+    if (r.id == id) return r;
+  }
+  throw std::logic_error("no paper run " + id);
+}
+
+Scan ScanE2(PaperRunner& runner, const std::string& controller) {
+  Scan scan;
+  double first_failure = NAN;
+  for (int x = 1; x <= Scan::kScanMax; ++x) {
+    const RunStatus status = runner.Survives(controller, x);
+    scan.grid.emplace_back(x, status);
+    if (status != RunStatus::kOk && std::isnan(first_failure)) first_failure = x;
+    if (status == RunStatus::kOk && !std::isnan(first_failure)) scan.monotone = false;
+    if (status == RunStatus::kOk && std::isnan(first_failure)) scan.largest_survived = x;
+  }
+  if (std::isnan(first_failure)) return scan;
+  double lo = std::isnan(scan.largest_survived) ? 0.0 : scan.largest_survived, hi = first_failure;
+  for (int i = 0; i < Scan::kScanBisections; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (runner.Survives(controller, mid) == RunStatus::kOk ? lo : hi) = mid;
+  }
+  scan.limit = lo;
+  return scan;
+}
+
+}  // namespace ppcbed

@@ -1,0 +1,77 @@
+// `ppcbed run SCENARIO --out DIR [--set k=v]… [--force] [--video …]`: one run into DIR.
+#include <CLI/CLI.hpp>
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "exit_codes.h"
+#include "run_execution.h"
+#include "stop_signal.h"
+#include "subcommands.h"
+#include "trace_plot.h"
+#include "video_flags.h"
+
+namespace ppcbed {
+namespace fs = std::filesystem;
+
+namespace {
+
+struct RunOptions {
+  std::string scenario, out;
+  std::vector<std::string> sets;
+  bool force = false;
+  VideoFlags video;
+};
+
+void PrintReport(const PreparedRun& run, const RunReport& report, const fs::path& dir) {
+  const RunMetrics& m = report.metrics;
+  std::cout << "ppcbed run: " << ToString(m.status) << " (" << run.controller_name << ", t = " << m.end_time << " s of "
+            << run.options.duration << " s, " << m.control_updates << " control updates, " << report.wall_time_s
+            << " s wall)\n";
+  if (!m.reason.empty()) std::cout << "  " << m.reason << "\n";
+  std::cout << "  " << (dir / "trace.csv").string() << "\n  " << (dir / "summary.json").string() << "\n  "
+            << (dir / "scenario.resolved.yaml").string() << "\n";
+}
+
+int Run(const RunOptions& o) {
+  std::vector<std::string> sets = o.sets;
+  if (o.video.video) {
+    for (auto& s : VideoOverrides(o.video)) sets.push_back(s);
+  }
+  std::vector<PreparedRun> runs;
+  runs.push_back(PrepareRun(o.scenario, sets));
+  PrepareOutputFolder(o.out, o.force);
+  const std::atomic<bool>* stop = CatchStopSignals();
+  const fs::path dir(o.out);
+  VideoRequest request;
+  request.path = (dir / "video.mp4").string();
+  if (o.video.video) request.progress = RenderProgress();
+  std::optional<VideoResult> video;
+  const RunReport report = ExecuteRuns(runs, {o.out}, stop, o.video.video ? &request : nullptr, &video).front();
+  request.progress = nullptr;  // ends the progress bar's line before the report
+  PrintReport(runs.front(), report, dir);
+  if (video) {
+    const std::string png = (dir / "plot.png").string();
+    PlotRun(o.out, png);
+    std::cout << "  " << video->path << " (" << video->frames << " frames, " << video->seconds << " s to render"
+              << (video->complete ? "" : ", stopped early") << ")\n  " << png << "\n";
+  }
+  for (const auto& w : report.metrics.warnings) std::cout << "  MuJoCo warning: " << w << "\n";
+  return ExitCodeFor(report.metrics.status);
+}
+
+}  // namespace
+
+Subcommand AddRunCommand(CLI::App& app) {
+  auto o = std::make_shared<RunOptions>();
+  CLI::App* run = app.add_subcommand("run", "run one scenario and write trace.csv, summary.json, scenario.resolved.yaml");
+  run->add_option("scenario", o->scenario, "scenario YAML file")->required();
+  run->add_option("--out", o->out, "output folder")->required();
+  run->add_option("--set", o->sets, "override a scenario key: --set initial.x1=0.3 (repeatable)");
+  run->add_flag("--force", o->force, "replace a run already in the output folder");
+  AddVideoFlags(run, &o->video, "also render video.mp4 (H.264) and plot.png");
+  return {run, [o] { return Run(*o); }};
+}
+
+}  // namespace ppcbed

@@ -1,0 +1,99 @@
+#include "sweep_merge_command.h"
+
+#include <CLI/CLI.hpp>
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <set>
+
+#include "input_error.h"
+#include "output_file.h"
+#include "run_folder.h"
+#include "subcommands.h"
+#include "summary_json.h"
+#include "sweep_heat_maps.h"
+#include "sweep_rows.h"
+
+namespace ppcbed {
+namespace fs = std::filesystem;
+
+namespace {
+
+// The shards' rows joined, after checking they are of one sweep and no index repeats.
+struct MergedShards {
+  Json grid;
+  CsvTable csv;
+  std::set<long> seen;
+};
+
+void AddShard(const std::string& dir, MergedShards* merged) {
+  const Json manifest = ReadJsonFile((fs::path(dir) / "sweep.json").string());
+  if (manifest["status"] != "complete") throw InputError("'" + dir + "' holds an interrupted shard: finish it with --resume");
+  if (merged->grid.is_null()) {
+    merged->grid = manifest["grid"];
+  } else if (manifest["grid"] != merged->grid) {
+    throw InputError("'" + dir + "' is a shard of a different sweep (grid or controllers differ)");
+  }
+  CsvTable csv = ReadCsv((fs::path(dir) / "sweep.csv").string());
+  if (merged->csv.header.empty()) merged->csv.header = csv.header;
+  if (csv.header != merged->csv.header) throw InputError("'" + csv.path + "' has other columns than the first shard");
+  for (size_t r = 0; r < csv.rows.size(); ++r) {
+    const long index = SweepRowIndex(csv, r);
+    if (!merged->seen.insert(index).second) {
+      throw InputError("index " + std::to_string(index) + " appears twice (again in '" + dir + "')");
+    }
+    merged->csv.rows.push_back(std::move(csv.rows[r]));
+    merged->csv.lines.push_back(csv.lines[r]);
+  }
+}
+
+void CheckComplete(const MergedShards& merged) {
+  const long size = merged.grid["size"];
+  if (static_cast<long>(merged.seen.size()) == size) return;
+  long first_missing = 0;
+  while (merged.seen.count(first_missing) > 0) ++first_missing;
+  throw InputError(std::to_string(size - static_cast<long>(merged.seen.size())) + " of " + std::to_string(size) +
+                   " grid points are missing (first: index " + std::to_string(first_missing) + ")");
+}
+
+}  // namespace
+
+int MergeSweeps(const std::vector<std::string>& shard_dirs, const std::string& out_dir, bool force) {
+  MergedShards merged;
+  for (const auto& dir : shard_dirs) AddShard(dir, &merged);
+  CheckComplete(merged);
+  ClaimOutputFolder(out_dir, {"sweep.csv"}, force, "a sweep");
+  const fs::path out(out_dir);
+  WriteSortedSweepCsv((out / "sweep.csv").string(), std::move(merged.csv));
+  const std::vector<std::string> maps = WriteSweepHeatMaps(out_dir, merged.grid);
+  const long size = merged.grid["size"];
+  Json manifest;
+  manifest["status"] = "complete";
+  manifest["grid"] = merged.grid;
+  manifest["shard"] = "1/1";
+  manifest["merged_from"] = shard_dirs;
+  manifest["rows"] = size;
+  manifest["heat_maps"] = maps;
+  WriteFileAtomically((out / "sweep.json").string(), manifest.dump(2) + "\n");
+  std::cout << "ppcbed sweep-merge: " << size << " rows from " << shard_dirs.size() << " shards\n  "
+            << (out / "sweep.csv").string() << "\n";
+  for (const auto& m : maps) std::cout << "  " << m << "\n";
+  return 0;
+}
+
+Subcommand AddSweepMergeCommand(CLI::App& app) {
+  struct Options {
+    std::vector<std::string> dirs;
+    std::string out;
+    bool force = false;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* merge = app.add_subcommand("sweep-merge", "join the shards of a sweep, checking none is missing or duplicated");
+  merge->add_option("shards", o->dirs, "shard output folders")->required();
+  merge->add_option("--out", o->out, "output folder")->required();
+  merge->add_flag("--force", o->force, "replace a sweep already in the output folder");
+  return {merge, [o] { return MergeSweeps(o->dirs, o->out, o->force); }};
+}
+
+}  // namespace ppcbed

@@ -1,0 +1,137 @@
+#include "closed_loop_recorder.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "number_format.h"
+
+namespace ppcbed {
+namespace {
+
+// First entry that is not finite or exceeds the limit, as (name, value).
+bool FindBad(const Eigen::VectorXd& values, const OutputLayout& layout, double limit, std::string* name,
+             double* value) {
+  for (Eigen::Index i = 0; i < values.size(); ++i) {
+    if (!std::isfinite(values[i]) || std::abs(values[i]) > limit) {
+      *name = layout[static_cast<int>(i)].name;
+      *value = values[i];
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+ClosedLoopRecorder::ClosedLoopRecorder(int order, const Controller& controller, const SimulationOptions& options,
+                                       double u_max, TraceSink* trace)
+    : options_(options), u_max_(u_max), trace_(trace), n_(order), columns_(TraceLayout(order, controller)),
+      signals_(controller.signals()), internal_(controller.states()),
+      funnel_(controller.signals().Find(OutputRole::kFunnel)) {
+  metrics_.has_funnel = funnel_ >= 0;
+  metrics_.settling_band = options.settling_band;
+  if (trace_ != nullptr) trace_->Begin(columns_);
+  row_.resize(static_cast<size_t>(columns_.size()));
+}
+
+bool ClosedLoopRecorder::StopRequested(double t) {
+  if (options_.stop == nullptr || !options_.stop->load(std::memory_order_relaxed)) return false;
+  metrics_.status = RunStatus::kInterrupted;
+  metrics_.reason = "stopped by a signal at t=" + FormatDouble(t);
+  return true;
+}
+
+bool ClosedLoopRecorder::StateOk(double t, const Eigen::VectorXd& x) {
+  for (Eigen::Index i = 0; i < x.size(); ++i) {
+    if (!std::isfinite(x[i]) || std::abs(x[i]) > options_.divergence_limit) {
+      End(RunStatus::kDiverged, t, columns_[1 + static_cast<int>(i)].name, x[i], "plant state left the finite range");
+      return false;
+    }
+  }
+  return true;
+}
+
+bool ClosedLoopRecorder::OutputOk(double t, double e, const ControlOutput& out) {
+  if (out.funnel_violated) {
+    End(RunStatus::kViolated, t, "e", e, "|e| reached the performance function P");
+    return false;
+  }
+  // A huge but finite command is the law's own output (the actuator saturates it); only a
+  // non-finite one ends the run.
+  if (!std::isfinite(out.v)) {
+    End(RunStatus::kDiverged, t, "v", out.v, "commanded input is not finite");
+    return false;
+  }
+  if (FindBad(out.signals, signals_, INFINITY, &bad_name_, &bad_value_) && !std::isinf(bad_value_)) {
+    End(RunStatus::kDiverged, t, bad_name_, bad_value_, "controller signal is NaN");
+    return false;
+  }
+  if (FindBad(out.state_dot, internal_, INFINITY, &bad_name_, &bad_value_)) {
+    End(RunStatus::kDiverged, t, bad_name_ + " derivative", bad_value_, "controller state derivative is not finite");
+    return false;
+  }
+  return true;
+}
+
+void ClosedLoopRecorder::Record(double t, const Eigen::VectorXd& x, double yd, double v, double u,
+                                const Eigen::VectorXd& signals) {
+  const double e = x[0] - yd;
+  size_t c = 0;
+  row_[c++] = t;
+  for (int i = 0; i < n_; ++i) row_[c++] = x[i];
+  row_[c++] = yd;
+  row_[c++] = e;
+  row_[c++] = v;
+  row_[c++] = u;
+  for (Eigen::Index i = 0; i < signals.size(); ++i) row_[c++] = signals[i];
+  if (trace_ != nullptr) trace_->Row(row_);
+
+  RunMetrics& m = metrics_;
+  ++m.control_updates;
+  m.peak_abs_u = std::max(m.peak_abs_u, std::abs(u));
+  m.peak_abs_v = std::max(m.peak_abs_v, std::abs(v));
+  m.iae += std::abs(e) * options_.control_period;
+  if (std::abs(v) > u_max_) ++saturated_;
+  if (std::abs(e) > options_.settling_band) last_outside_band_ = t;
+  if (funnel_ >= 0) {
+    const double P = signals[funnel_];
+    if (std::isfinite(P) && P > 0) m.max_e_over_P = std::max(m.max_e_over_P, std::abs(e) / P);
+  }
+  last_e_ = e;
+  last_signals_ = signals;  // named only in Finish: no string work per row
+}
+
+void ClosedLoopRecorder::End(RunStatus status, double t, const std::string& signal, double value,
+                             const std::string& reason) {
+  metrics_.status = status;
+  metrics_.failure_time = t;
+  metrics_.failure_signal = signal;
+  metrics_.failure_value = value;
+  metrics_.reason = reason;
+}
+
+RunMetrics ClosedLoopRecorder::Finish(bool completed, double end_time, double e_end, std::vector<std::string> warnings) {
+  RunMetrics& m = metrics_;
+  m.end_time = completed ? end_time : (m.failure_time ? *m.failure_time : end_time);
+  if (completed) {
+    m.final_abs_e = std::abs(e_end);
+    if (std::abs(e_end) > options_.settling_band) last_outside_band_ = end_time;
+    if (last_outside_band_ < 0) {
+      m.settling_time = 0.0;
+    } else if (last_outside_band_ < end_time) {
+      m.settling_time = last_outside_band_ + options_.control_period;
+    }
+  } else if (m.control_updates > 0) {
+    m.final_abs_e = std::abs(last_e_);
+  }
+  m.saturated_fraction = m.control_updates > 0 ? static_cast<double>(saturated_) / m.control_updates : 0.0;
+  m.warnings = std::move(warnings);
+  m.final_signals.clear();
+  for (Eigen::Index i = 0; i < last_signals_.size(); ++i) {
+    const OutputInfo& info = signals_[static_cast<int>(i)];
+    m.final_signals.push_back({info.name, info.role, last_signals_[i]});
+  }
+  return m;
+}
+
+}  // namespace ppcbed

@@ -1,0 +1,55 @@
+// Bookkeeping shared by the sampled and the continuous loop (simulation.h): the checks that
+// end a run (stop request, state out of range, funnel left, non-finite command or signal),
+// the trace row and the run's metrics.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "controller.h"
+#include "run_metrics.h"
+#include "simulation.h"
+
+namespace ppcbed {
+
+class ClosedLoopRecorder {
+ public:
+  // Sends the trace's columns to `trace` (may be null).
+  ClosedLoopRecorder(int order, const Controller& controller, const SimulationOptions& options, double u_max,
+                     TraceSink* trace);
+
+  // True (and the run's end recorded) when the options' stop flag is set.
+  bool StopRequested(double t);
+  // False (and the run's end recorded) when the plant state is not finite or out of range.
+  bool StateOk(double t, const Eigen::VectorXd& x);
+  // False (and the run's end recorded) when the controller left the funnel or produced NaN.
+  bool OutputOk(double t, double e, const ControlOutput& out);
+  // One trace row: the state at t, the command and the input applied from t on.
+  void Record(double t, const Eigen::VectorXd& x, double yd, double v, double u, const Eigen::VectorXd& signals);
+  void End(RunStatus status, double t, const std::string& signal, double value, const std::string& reason);
+
+  bool running() const { return metrics_.status == RunStatus::kOk; }
+  // `end_time` is reached with error `e_end` when the run completed.
+  RunMetrics Finish(bool completed, double end_time, double e_end, std::vector<std::string> warnings);
+
+ private:
+  const SimulationOptions& options_;
+  double u_max_;
+  TraceSink* trace_;
+  int n_;
+  OutputLayout columns_;
+  const OutputLayout& signals_;
+  const OutputLayout& internal_;
+  int funnel_;  // index of the kFunnel signal, or -1
+  RunMetrics metrics_;
+  std::vector<double> row_;
+  long saturated_ = 0;
+  double last_outside_band_ = -1.0;  // time of the last row with |e| > band
+  double last_e_ = 0.0;
+  Eigen::VectorXd last_signals_;
+  std::string bad_name_;
+  double bad_value_ = 0.0;
+};
+
+}  // namespace ppcbed

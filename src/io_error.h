@@ -1,0 +1,15 @@
+// A failure to read or write a file that is not the user's input being wrong: a full disk,
+// an unwritable folder, a rename that failed. The command line exits 5 for it (docs/errors.md),
+// never 2 ("bad input").
+#pragma once
+
+#include <stdexcept>
+
+namespace ppcbed {
+
+class IoError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace ppcbed

@@ -1,0 +1,59 @@
+#include "run_folder.h"
+
+#include <chrono>
+#include <filesystem>
+
+#include "input_error.h"
+#include "io_error.h"
+#include "output_file.h"
+
+namespace ppcbed {
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::vector<std::string> kRunFiles = {"trace.csv",         "summary.json",         "scenario.resolved.yaml",
+                                            "trace.csv.partial", "summary.json.partial", "scenario.resolved.yaml.partial",
+                                            "video.mp4",         "video.partial.mp4",    "plot.png",
+                                            "plot.partial.png"};
+
+}  // namespace
+
+void ClaimOutputFolder(const std::string& dir, const std::vector<std::string>& marks, bool force,
+                       const std::string& what, const std::string& hint) {
+  std::error_code error;
+  fs::create_directories(dir, error);
+  if (error) throw IoError("cannot create output folder '" + dir + "': " + error.message());
+  for (const auto& name : marks) {
+    const fs::path file = fs::path(dir) / name;
+    if (!fs::exists(file)) continue;
+    if (!force) throw InputError("output folder '" + dir + "' already holds " + what + " (" + name + "); " + hint);
+    fs::remove(file);
+  }
+}
+
+void PrepareOutputFolder(const std::string& out_dir, bool force) { ClaimOutputFolder(out_dir, kRunFiles, force, "a run"); }
+
+RunFolder::RunFolder(const PreparedRun& run, std::string dir)
+    : dir_(std::move(dir)), trace_((fs::path(dir_) / "trace.csv").string()) {
+  WriteFileAtomically((fs::path(dir_) / "scenario.resolved.yaml").string(), run.resolved_yaml);
+}
+
+void RunFolder::WriteSummary(const PreparedRun& run, const RunMetrics& metrics, double wall_time_s,
+                             const VideoSummary* video) const {
+  WriteFileAtomically((fs::path(dir_) / "summary.json").string(), SummaryJson(run, metrics, wall_time_s, video));
+}
+
+RunReport ExecuteRun(PreparedRun& run, const std::string& out_dir, const std::atomic<bool>* stop) {
+  RunFolder folder(run, out_dir);
+  RunReport report;
+  report.out_dir = out_dir;
+  const auto start = std::chrono::steady_clock::now();
+  report.metrics = SimulatePrepared(run, folder.trace(), stop);
+  folder.CloseTrace();
+  report.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  folder.WriteSummary(run, report.metrics, report.wall_time_s);
+  return report;
+}
+
+}  // namespace ppcbed

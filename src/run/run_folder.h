@@ -1,0 +1,55 @@
+// A run's output folder: scenario.resolved.yaml (before the run), trace.csv (streamed) and
+// summary.json (after), each appearing complete or not at all (output_file.h). The folder
+// guard that refuses to mix two runs' files lives here too, for every command's outputs.
+#pragma once
+
+#include <atomic>
+#include <string>
+#include <vector>
+
+#include "prepared_run.h"
+#include "run_metrics.h"
+#include "summary_json.h"
+#include "trace_writer.h"
+
+namespace ppcbed {
+
+struct RunReport {
+  RunMetrics metrics;
+  double wall_time_s = 0.0;
+  std::string out_dir;
+};
+
+// Creates `dir`; when it holds any of `marks`, refuses it (InputError: "output folder 'dir'
+// already holds <what> (<file>); <hint>") unless `force`, which removes them. Throws IoError
+// when the folder cannot be created.
+void ClaimOutputFolder(const std::string& dir, const std::vector<std::string>& marks, bool force,
+                       const std::string& what,
+                       const std::string& hint = "choose another --out or pass --force to replace it");
+
+// The guard for a run's own files (trace, summary, resolved scenario, video, plot).
+void PrepareOutputFolder(const std::string& out_dir, bool force);
+
+// The files of one run. The constructor writes scenario.resolved.yaml and opens trace.csv.
+class RunFolder {
+ public:
+  // Throws IoError.
+  RunFolder(const PreparedRun& run, std::string dir);
+  TraceSink* trace() { return &trace_; }
+  const std::string& dir() const { return dir_; }
+  // After the simulation: trace.csv takes its final name. Throws IoError.
+  void CloseTrace() { trace_.Close(); }
+  // summary.json, last. Throws IoError.
+  void WriteSummary(const PreparedRun& run, const RunMetrics& metrics, double wall_time_s,
+                    const VideoSummary* video = nullptr) const;
+
+ private:
+  std::string dir_;
+  CsvTraceWriter trace_;
+};
+
+// Runs `run` into `out_dir` (which PrepareOutputFolder has claimed) and writes its three files.
+// Throws IoError on a write failure.
+RunReport ExecuteRun(PreparedRun& run, const std::string& out_dir, const std::atomic<bool>* stop = nullptr);
+
+}  // namespace ppcbed
