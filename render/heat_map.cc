@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "number_format.h"
 #include "plot_panel.h"
 
 namespace ppcbed {
@@ -26,11 +27,7 @@ cv::Scalar CategoryColour(const std::string& name) {
   return {150, 150, 150};
 }
 
-std::string Tick(double x) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), "%.3g", x);
-  return buffer;
-}
+std::string Tick(double x) { return FormatSignificant(x, 3, FormatDouble(x)); }
 
 void Text(cv::Mat& image, const std::string& text, cv::Point at, double scale = 0.5, int thickness = 1,
           bool centre = false) {

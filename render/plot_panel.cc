@@ -41,11 +41,7 @@ std::vector<double> PlotPanel::Ticks(double lo, double hi) {
   return ticks;
 }
 
-std::string PlotPanel::Label(double x) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), "%g", x);
-  return buffer;
-}
+std::string PlotPanel::Label(double x) { return FormatSignificant(x, 6, FormatDouble(x)); }
 
 void WritePng(const std::string& path, const cv::Mat& image) {
   const std::filesystem::path final_path(path);

@@ -9,7 +9,7 @@
 
 namespace ppcbed {
 
-// Writes `out_png` (2400 px wide, one 520 px panel per plot) from the run in `run_dir`. Throws std::runtime_error
+// Writes `out_png` (2400 px wide, one 520 px panel per plot) from the run in `run_dir`. Throws InputError
 // naming a missing or unreadable file.
 void PlotRun(const std::string& run_dir, const std::string& out_png);
 

@@ -42,7 +42,6 @@ GridAxis ParseGridAxis(const std::string& spec) {
       const double x = count == 1 ? a
                                   : (a * static_cast<double>(count - 1 - i) + b * static_cast<double>(i)) /
                                         static_cast<double>(count - 1);
-      axis.numbers.push_back(x);
       axis.values.push_back(FormatDouble(x));
     }
   } else {
@@ -50,8 +49,6 @@ GridAxis ParseGridAxis(const std::string& spec) {
       const size_t comma = rest.find(',', start);
       const std::string value = rest.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
       if (value.empty()) throw ConfigError("--grid " + spec + ": empty value in the list");
-      double x = NAN;
-      axis.numbers.push_back(ToNumber(value, &x) ? x : NAN);
       axis.values.push_back(value);
       if (comma == std::string::npos) break;
       start = comma + 1;

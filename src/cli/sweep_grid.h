@@ -10,7 +10,6 @@ namespace ppcbed {
 struct GridAxis {
   std::string key;                  // dotted scenario key, e.g. "initial.x1"
   std::vector<std::string> values;  // YAML scalars, applied as --set key=value
-  std::vector<double> numbers;      // the same values as numbers, where they are numbers (else NaN)
 };
 
 // "key=a:b:n" (n ≥ 1 evenly spaced values from a to b, both included) or "key=v1,v2,…".
