@@ -23,6 +23,18 @@ bool FindBad(const Eigen::VectorXd& values, const OutputLayout& layout, double l
 
 }  // namespace
 
+OutputLayout TraceLayout(int order, const Controller& controller) {
+  OutputLayout columns;
+  columns.Add(OutputRole::kTime, "s");
+  for (int i = 1; i <= order; ++i) columns.AddState(std::string("[x").append(std::to_string(i)).append("]"));
+  columns.Add(OutputRole::kReference, "[x1]");
+  columns.Add(OutputRole::kError, "[x1]");
+  columns.Add(OutputRole::kCommand, "[u]");
+  columns.Add(OutputRole::kApplied, "[u]");
+  columns.Append(controller.signals());
+  return columns;
+}
+
 ClosedLoopRecorder::ClosedLoopRecorder(int order, const Controller& controller, const SimulationOptions& options,
                                        double u_max, TraceSink* trace)
     : options_(options), u_max_(u_max), trace_(trace), n_(order), columns_(TraceLayout(order, controller)),

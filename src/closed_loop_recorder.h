@@ -9,9 +9,14 @@
 
 #include "controller.h"
 #include "run_metrics.h"
-#include "simulation.h"
+#include "simulation_options.h"
+#include "trace_sink.h"
 
 namespace ppcbed {
+
+// The trace's columns: t, x1..xn, yd, e, v, u (each with its role), then the controller's
+// declared signals.
+OutputLayout TraceLayout(int order, const Controller& controller);
 
 class ClosedLoopRecorder {
  public:

@@ -9,18 +9,6 @@
 
 namespace ppcbed {
 
-OutputLayout TraceLayout(int order, const Controller& controller) {
-  OutputLayout columns;
-  columns.Add(OutputRole::kTime, "s");
-  for (int i = 1; i <= order; ++i) columns.AddState(std::string("[x").append(std::to_string(i)).append("]"));
-  columns.Add(OutputRole::kReference, "[x1]");
-  columns.Add(OutputRole::kError, "[x1]");
-  columns.Add(OutputRole::kCommand, "[u]");
-  columns.Add(OutputRole::kApplied, "[u]");
-  columns.Append(controller.signals());
-  return columns;
-}
-
 namespace {
 
 long UpdateCount(const SimulationOptions& options, int order) {

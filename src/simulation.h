@@ -21,23 +21,11 @@
 #include "plant.h"
 #include "run_metrics.h"
 #include "signals.h"
+#include "simulation_options.h"
 #include "trace_sink.h"
 
 namespace ppcbed {
 
-struct SimulationOptions {
-  double duration = 0.0;         // s
-  double control_period = 0.0;   // s
-  Eigen::VectorXd x0;            // initial plant state
-  SignalSpec reference;
-  double settling_band = 0.01;   // |e| band for the settling time, m
-  double divergence_limit = 1e6; // |x_i| above this ends the run as diverged
-  const std::atomic<bool>* stop = nullptr;  // set asynchronously (signal) to end as interrupted
-};
-
-// The trace's columns: t, x1..xn, yd, e, v, u (each with its role), then the controller's
-// declared signals.
-OutputLayout TraceLayout(int order, const Controller& controller);
 
 // Runs the closed loop to the end or to the first violation, divergence or stop request.
 // Never throws for what the physics or the controller do; throws std::invalid_argument for

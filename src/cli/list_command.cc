@@ -8,10 +8,6 @@
 #include "registry.h"
 #include "subcommands.h"
 
-#ifndef PPCBED_SOURCE_DIR
-#define PPCBED_SOURCE_DIR "."
-#endif
-
 namespace ppcbed {
 namespace fs = std::filesystem;
 

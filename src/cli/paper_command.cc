@@ -18,10 +18,6 @@
 #include "summary_json.h"
 #include "trace_reader.h"
 
-#ifndef PPCBED_SOURCE_DIR
-#define PPCBED_SOURCE_DIR "."
-#endif
-
 namespace ppcbed {
 namespace fs = std::filesystem;
 

@@ -1,0 +1,22 @@
+// What the closed loop is told to do: how long, how often the controller acts, from where,
+// what it tracks, and when a run has settled or diverged (simulation.h runs it).
+#pragma once
+
+#include <Eigen/Core>
+#include <atomic>
+
+#include "signals.h"
+
+namespace ppcbed {
+
+struct SimulationOptions {
+  double duration = 0.0;         // s
+  double control_period = 0.0;   // s
+  Eigen::VectorXd x0;            // initial plant state
+  SignalSpec reference;
+  double settling_band = 0.01;   // |e| band for the settling time, m
+  double divergence_limit = 1e6; // |x_i| above this ends the run as diverged
+  const std::atomic<bool>* stop = nullptr;  // set asynchronously (signal) to end as interrupted
+};
+
+}  // namespace ppcbed
