@@ -22,6 +22,7 @@ ppcbed_test(core_tests
 )
 ppcbed_test(run_tests
   run/scenario_test.cc
+  run/scenario_fields_test.cc
   run/scenario_fuzz_regressions_test.cc
   run/prepared_run_test.cc
   run/paper_msd_test.cc

@@ -6,6 +6,7 @@ add_library(ppcbed_run
   prepared_run.cc
   run_folder.cc
   scenario.cc
+  scenario_reader.cc
   summary_json.cc
 )
 target_include_directories(ppcbed_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,6 +1,9 @@
 #include "scenario.h"
 
 #include "matrix_rows.h"
+#include "scenario_checker.h"
+#include "scenario_fields.h"
+#include "scenario_reader.h"
 
 #include <cmath>
 #include <filesystem>
@@ -8,66 +11,6 @@
 #include <sstream>
 
 namespace ppcbed {
-namespace {
-
-void RequirePositive(double x, const std::string& key) {
-  if (!(x > 0) || !std::isfinite(x)) throw ParameterError(key, "must be a positive number (got " + FormatDouble(x) + ")");
-}
-
-void RequireFinite(double x, const std::string& key) {
-  if (!std::isfinite(x)) throw ParameterError(key, "must be finite (got " + FormatDouble(x) + ")");
-}
-
-SignalSpec ParseSignal(YamlSection section, const std::string& default_type) {
-  SignalSpec spec;
-  spec.type = section.String("type", default_type, {"none", "constant", "sinusoid"});
-  if (spec.type == "constant") {
-    spec.value = section.Double("value", 0.0);
-  } else if (spec.type == "sinusoid") {
-    spec.a = section.Double("a");
-    spec.omega = section.Double("omega");
-    spec.phi = section.Double("phi", 0.0);
-    spec.b = section.Double("b", 0.0);
-  }
-  section.RejectUnknownKeys();
-  try {
-    spec.Validate(section.path());
-  } catch (const std::invalid_argument& error) {
-    section.Fail("type", error.what());
-  }
-  return spec;
-}
-
-OdeScenario ParseOde(YamlSection section) {
-  OdeScenario ode;
-  ode.theta = section.Vector("theta");
-  ode.phi1 = section.Rows("phi1");
-  if (section.Has("phi2")) ode.phi2 = section.Rows("phi2");
-  ode.input_limit = section.Double("input_limit", INFINITY);
-  ode.abs_tol = section.Double("abs_tol", ode.abs_tol);
-  ode.rel_tol = section.Double("rel_tol", ode.rel_tol);
-  ode.continuous = section.Bool("continuous", false);
-  ode.integrator = section.String("integrator", ode.integrator, {"dopri5", "cvode"});
-  section.RejectUnknownKeys();
-  const size_t r = ode.theta.size(), n = static_cast<size_t>(ode.order());
-  auto check = [&](const std::vector<std::vector<double>>& phi, const char* key) {
-    if (phi.size() != r || phi.front().size() != n) {
-      section.Fail(key, "must have one row per parameter (" + std::to_string(r) + ") and one column per state (" +
-                            std::to_string(n) + ")");
-    }
-  };
-  check(ode.phi1, "phi1");
-  if (!ode.phi2.empty()) check(ode.phi2, "phi2");
-  for (const auto& row : ode.phi1) {
-    if (n == 2 && row[1] != 0.0) section.Fail("phi1", "may depend on x1 only (strict-feedback form): its x2 column must be 0");
-  }
-  if (!(ode.input_limit > 0)) section.Fail("input_limit", "must be > 0 or .inf (got " + FormatDouble(ode.input_limit) + ")");
-  if (!(ode.abs_tol > 0)) section.Fail("abs_tol", "must be > 0 (got " + FormatDouble(ode.abs_tol) + ")");
-  if (!(ode.rel_tol > 0)) section.Fail("rel_tol", "must be > 0 (got " + FormatDouble(ode.rel_tol) + ")");
-  return ode;
-}
-
-}  // namespace
 
 OdePlantSpec OdeScenario::Spec(const SignalSpec& disturbance, double control_period) const {
   OdePlantSpec spec;
@@ -83,40 +26,13 @@ OdePlantSpec OdeScenario::Spec(const SignalSpec& disturbance, double control_per
 }
 
 void VideoScenario::Validate() const {
-  auto check_size = [](int value, int largest, const char* key) {
-    if (value < 64 || value > largest || value % 2 != 0) {
-      throw ParameterError(key, "must be an even number of pixels from 64 to " + std::to_string(largest) + " (got " +
-                                    std::to_string(value) + "); H.264 with 4:2:0 chroma needs even sizes");
-    }
-  };
-  check_size(width, 7680, "video.width");
-  check_size(height, 4320, "video.height");
-  if (!(fps > 0 && fps <= 240)) throw ParameterError("video.fps", "must be in (0, 240] frames per second (got " + FormatDouble(fps) + ")");
+  ScenarioChecker checker("video");
+  VisitVideoFields(checker, *this);
 }
 
 void Scenario::Validate() const {
-  if (engine != "mujoco" && engine != "ode") throw ParameterError("engine", "must be mujoco or ode (got '" + engine + "')");
-  if (engine == "mujoco" && model.empty()) throw ParameterError("model", "is required for engine 'mujoco'");
-  if (engine == "ode" && !ode) throw ParameterError("ode", "section is required for engine 'ode'");
-  if (engine == "ode" && ode->order() == 1 && x2 != 0.0) {
-    throw ParameterError("initial.x2", "the ode plant has order 1 (no phi2), so x2 does not exist");
-  }
-  RequireFinite(x1, "initial.x1");
-  RequireFinite(x2, "initial.x2");
-  RequirePositive(duration, "duration");
-  if (timestep) RequirePositive(*timestep, "physics.timestep");
-  if (!integrator.empty() && integrator != "Euler" && integrator != "RK4" && integrator != "implicit") {
-    throw ParameterError("physics.integrator", "must be Euler, RK4 or implicit (got '" + integrator + "')");
-  }
-  if (control_period) RequirePositive(*control_period, "control_period");
-  if (control_period && *control_period > duration) {
-    throw ParameterError("control_period", "is longer than the duration (" + FormatDouble(*control_period) + " s > " +
-                                               FormatDouble(duration) + " s)");
-  }
-  if (input_limit) RequirePositive(*input_limit, "plant.input_limit");
-  RequirePositive(settling_band, "outputs.settling_band");
-  RequirePositive(divergence_limit, "outputs.divergence_limit");
-  video.Validate();
+  ScenarioChecker checker;
+  VisitScenarioFields(checker, *this);
 }
 
 Eigen::VectorXd Scenario::InitialState(int order) const {
@@ -194,67 +110,10 @@ void ApplyOverride(ScenarioDocument* doc, const std::string& assignment) {
 
 Scenario ParseScenario(YamlSection& root) {
   Scenario s;
-  s.engine = root.String("engine", std::string("mujoco"), {"mujoco", "ode"});
-  if (root.Has("model") || s.engine == "mujoco") {
-    std::string model = root.String("model");
-    if (model.empty()) root.Fail("model", "must name an MJCF file (got an empty path)");
-    const std::filesystem::path model_path(model);
-    if (model_path.is_relative() && root.origin().overridden.count("model") == 0) {
-      model = (std::filesystem::path(root.origin().file).parent_path() / model_path).lexically_normal().string();
-    }
-    s.model = std::filesystem::absolute(model).lexically_normal().string();
-    root.Resolved()["model"] = s.model;
-  }
-  if (root.Has("ode") || s.engine == "ode") s.ode = ParseOde(root.Section("ode", true));
-
-  // The MuJoCo binding: read (defaults resolved) only where it can apply.
-  if (s.engine == "mujoco" || root.Has("plant")) {
-    YamlSection plant = root.Section("plant");
-    s.plant.joint = plant.String("joint", s.plant.joint);
-    s.plant.actuator = plant.String("actuator", s.plant.actuator);
-    s.plant.reference_body = plant.String("reference_body", s.plant.reference_body);
-    if (plant.Has("input_limit")) s.input_limit = plant.Double("input_limit");
-    plant.RejectUnknownKeys();
-  }
-
-  YamlSection initial = root.Section("initial");
-  s.x1 = initial.Double("x1", 0.0);
-  s.x2 = initial.Double("x2", 0.0);
-  initial.RejectUnknownKeys();
-
-  s.duration = root.Double("duration");
-
   s.physics_given = root.Has("physics");
-  if (s.engine == "mujoco" || s.physics_given) {
-    YamlSection physics = root.Section("physics");
-    if (physics.Has("timestep")) s.timestep = physics.Double("timestep");
-    if (physics.Has("integrator")) s.integrator = physics.String("integrator", std::nullopt, {"Euler", "RK4", "implicit"});
-    physics.RejectUnknownKeys();
-  }
-
-  if (root.Has("control_period")) s.control_period = root.Double("control_period");
-  s.reference = ParseSignal(root.Section("reference"), "constant");
-  s.disturbance = ParseSignal(root.Section("disturbance"), "none");
-
-  YamlSection outputs = root.Section("outputs");
-  s.settling_band = outputs.Double("settling_band", s.settling_band);
-  s.divergence_limit = outputs.Double("divergence_limit", s.divergence_limit);
-  outputs.RejectUnknownKeys();
-
-  YamlSection video = root.Section("video");
-  s.video.width = video.Int("width", s.video.width);
-  s.video.height = video.Int("height", s.video.height);
-  s.video.fps = video.Double("fps", s.video.fps);
-  s.video.camera = video.String("camera", s.video.camera);
-  s.video.shadows = video.Bool("shadows", s.video.shadows);
-  video.RejectUnknownKeys();
-
+  ScenarioReader reader(root);
+  VisitScenarioFields(reader, s);
   // `controller:` is read by the controller registry; the caller rejects unknown keys.
-  try {
-    s.Validate();
-  } catch (const ParameterError& error) {
-    root.Rethrow(error);
-  }
   return s;
 }
 

@@ -1,6 +1,8 @@
-// A scenario: everything one closed-loop run needs, as a plain struct. Read from YAML by
-// ParseScenario (file, key and line in every error), checked by Validate(), written back
-// with defaults filled in as scenario.resolved.yaml so the run can be repeated exactly.
+// A scenario: everything one closed-loop run needs, as a plain struct; each member's
+// initialiser is its default. Keys and checks are listed once, in scenario_fields.h: read from
+// YAML by ParseScenario (file, key and line in every error), checked by Validate() when built
+// in code, written back with defaults filled in as scenario.resolved.yaml so the run can be
+// repeated exactly.
 // The `controller:` section is read by the controller registry (controllers/registry.h).
 #pragma once
 
@@ -56,7 +58,7 @@ struct Scenario {
   std::string integrator;             // physics.integrator: Euler | RK4 | implicit; "" keeps the model's
   bool physics_given = false;         // the scenario has a physics: section
   std::optional<double> control_period;  // control_period [s]: default one physics step (ode: 1 ms)
-  SignalSpec reference;               // reference: y_d(t) [m]
+  SignalSpec reference{"constant"};   // reference: y_d(t) [m]
   SignalSpec disturbance;             // disturbance: d(t) [N]
   double settling_band = 0.01;        // outputs.settling_band [m]
   double divergence_limit = 1e6;      // outputs.divergence_limit: |x_i| beyond it = diverged

@@ -1,0 +1,104 @@
+// Every scenario field once: its key, the member it fills and the values it accepts, in the
+// order the resolved scenario lists them. Defaults are the members' initialisers in
+// scenario.h. Two visitors walk these lists (the pattern of Drake's Serialize/DRAKE_NVP):
+// ScenarioReader fills a Scenario from YAML with file:line:key errors, and ScenarioChecker
+// applies the same checks to a Scenario built in code (Scenario::Validate).
+//
+// A visitor V provides, for a member pointer p (const for the checker):
+//   Word(key, p, choices)      a string from a fixed list; default *p
+//   OptionalWord(key, p, c)    the same, "" when absent
+//   Text(key, p)               any string; default *p
+//   Path(key, p, required)     a file path, resolved from the scenario's folder
+//   Number(key, p, check)      double (default *p), or std::optional<double> (absent: nullopt)
+//   RequiredNumber(key, p, c)  a double with no default
+//   Integer(key, p, check), Flag(key, p)
+//   Numbers(key, p), Rows(key, p, required)   lists of numbers and of rows
+//   Section(key, always, f)    a nested mapping, visited by f(V&) (read if always or present)
+//   OptionalSection(key, p, required, f)      a nested mapping into a std::optional<T>
+//   Check(key, problem)        fails with `problem` at key if it is not empty
+// A check is a function value → problem text ("" when the value is fine).
+#pragma once
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "scenario.h"
+#include "scenario_checks.h"
+
+namespace ppcbed {
+
+// The default `type` is the member's initialiser (reference: constant, disturbance: none).
+template <class V, class S>
+void VisitSignalFields(V& v, S& signal) {
+  v.Word("type", &signal.type, {"none", "constant", "sinusoid"});
+  if (signal.type == "constant") {
+    v.Number("value", &signal.value, check::Finite);
+  } else if (signal.type == "sinusoid") {
+    v.RequiredNumber("a", &signal.a, check::Finite);
+    v.RequiredNumber("omega", &signal.omega, check::Finite);
+    v.Number("phi", &signal.phi, check::Finite);
+    v.Number("b", &signal.b, check::Finite);
+  }
+}
+
+template <class V, class S>
+void VisitOdeFields(V& v, S& ode) {
+  v.Numbers("theta", &ode.theta);
+  v.Check("theta", ode.theta.empty() ? "needs at least one parameter" : "");
+  v.Rows("phi1", &ode.phi1, true);
+  v.Rows("phi2", &ode.phi2, false);
+  v.Number("input_limit", &ode.input_limit, check::PositiveOrInfinite);
+  v.Number("abs_tol", &ode.abs_tol, check::AboveZero);
+  v.Number("rel_tol", &ode.rel_tol, check::AboveZero);
+  v.Flag("continuous", &ode.continuous);
+  v.Word("integrator", &ode.integrator, {"dopri5", "cvode"});
+  v.Check("phi1", check::RegressorShape(ode.phi1, ode.theta.size(), ode.order()));
+  if (!ode.phi2.empty()) v.Check("phi2", check::RegressorShape(ode.phi2, ode.theta.size(), ode.order()));
+  v.Check("phi1", check::StrictFeedback(ode.phi1, ode.order()));
+}
+
+template <class V, class S>
+void VisitVideoFields(V& v, S& video) {
+  v.Integer("width", &video.width, check::EvenPixels<7680>);
+  v.Integer("height", &video.height, check::EvenPixels<4320>);
+  v.Number("fps", &video.fps, check::FrameRate);
+  v.Text("camera", &video.camera);
+  v.Flag("shadows", &video.shadows);
+}
+
+template <class V, class S>
+void VisitScenarioFields(V& v, S& s) {
+  v.Word("engine", &s.engine, {"mujoco", "ode"});
+  v.Path("model", &s.model, s.engine == "mujoco");
+  v.OptionalSection("ode", &s.ode, s.engine == "ode", [](V& sub, auto& ode) { VisitOdeFields(sub, ode); });
+  // The MuJoCo binding and physics are read (defaults resolved) only where they can apply.
+  v.Section("plant", s.engine == "mujoco", [&](V& plant) {
+    plant.Text("joint", &s.plant.joint);
+    plant.Text("actuator", &s.plant.actuator);
+    plant.Text("reference_body", &s.plant.reference_body);
+    plant.Number("input_limit", &s.input_limit, check::Positive);
+  });
+  v.Section("initial", true, [&](V& initial) {
+    initial.Number("x1", &s.x1, check::Finite);
+    initial.Number("x2", &s.x2, check::Finite);
+  });
+  v.RequiredNumber("duration", &s.duration, check::Positive);
+  v.Section("physics", s.engine == "mujoco", [&](V& physics) {
+    physics.Number("timestep", &s.timestep, check::Positive);
+    physics.OptionalWord("integrator", &s.integrator, {"Euler", "RK4", "implicit"});
+  });
+  v.Number("control_period", &s.control_period, check::Positive);
+  v.Section("reference", true, [&](V& ref) { VisitSignalFields(ref, s.reference); });
+  v.Section("disturbance", true, [&](V& d) { VisitSignalFields(d, s.disturbance); });
+  v.Section("outputs", true, [&](V& outputs) {
+    outputs.Number("settling_band", &s.settling_band, check::Positive);
+    outputs.Number("divergence_limit", &s.divergence_limit, check::Positive);
+  });
+  v.Section("video", true, [&](V& video) { VisitVideoFields(video, s.video); });
+  // Checks across fields.
+  if (s.engine == "ode" && s.ode) v.Check("initial.x2", check::StateExists(s.x2, s.ode->order()));
+  v.Check("control_period", check::PeriodFits(s.control_period, s.duration));
+}
+
+}  // namespace ppcbed
