@@ -30,12 +30,16 @@ ppc::PpcParams ReadPpcCommon(YamlSection& p, int order, ppc::DecayLaw decay) {
   const std::vector<double> theta0 = p.Vector("theta_hat0", std::vector<double>(r, 0.0));
   params.theta_hat0 = Eigen::Map<const Eigen::VectorXd>(theta0.data(), static_cast<Eigen::Index>(theta0.size()));
   params.saturation = p.Bool("saturation", order >= 2);
-  // λ and ϱ2 act only with saturation; still accepted without it, so one scenario file can
-  // toggle `saturation` (e.g. --set controller.saturation=false).
-  if (params.saturation || p.Has("lambda")) params.lambda = p.Double("lambda");
+  params.compensator = p.Bool("compensator", true);
+  // λ and ϱ2 act only with saturation (λ only with ξ); still accepted without it, so one
+  // scenario file can toggle `saturation` (e.g. --set controller.saturation=false).
+  if ((params.saturation && params.compensator) || p.Has("lambda")) params.lambda = p.Double("lambda");
   params.nonlinear_damping = p.Bool("nonlinear_damping", false);
   params.psi_form = p.String("psi_form", std::string("rate"), {"rate", "literal"}) == "rate" ? ppc::PsiForm::kRate
                                                                                               : ppc::PsiForm::kLiteral;
+  params.adaptation_term = p.String("adaptation_term", std::string("projected"), {"projected", "table"}) == "projected"
+                               ? ppc::AdaptationTerm::kProjected
+                               : ppc::AdaptationTerm::kTable;
   return params;
 }
 
@@ -47,6 +51,9 @@ std::unique_ptr<Controller> MakeSappc(YamlSection& p, int order) {
   params.delta_ddot = p.String("delta_ddot", std::string("model"), {"model", "neglect"}) == "model"
                           ? ppc::DeltaDdot::kModel
                           : ppc::DeltaDdot::kNeglect;
+  params.delta_update = p.String("delta_update", std::string("exponential"), {"exponential", "euler"}) == "exponential"
+                            ? ppc::DeltaUpdate::kExponential
+                            : ppc::DeltaUpdate::kEuler;
   return std::make_unique<ppc::PpcBackstepping>(params, order);
 }
 

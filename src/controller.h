@@ -29,6 +29,11 @@ struct ControlContext {
 struct ControlOutput {
   double v = 0.0;                 // commanded input [N], before saturation
   Eigen::VectorXd state_dot;      // d/dt of the controller's internal state
+  // Optional: a_i when state_dot_i = a_i·s_i + b_i is linear in its own entry (0 = not
+  // declared). The sampled loop then steps that entry exactly over the period with b_i held,
+  // s_i·e^{a_i T} + b_i·(e^{a_i T} − 1)/a_i, so a state that decays multiplicatively keeps its
+  // sign; it steps the others by forward Euler. Continuous integration uses state_dot only.
+  Eigen::VectorXd state_rate;
   Eigen::VectorXd signals;        // the declared signals, for the trace
   // Set by the controller when the prescribed performance funnel is left (|e| ≥ P, i.e.
   // |ζ| ≥ 1): the transformed error is undefined there and the run ends as "violated". The
@@ -58,6 +63,10 @@ class Controller {
   // Command, state derivative and signals at `context` and internal state `state`.
   virtual void Evaluate(const ControlContext& context, const Eigen::VectorXd& state,
                         ControlOutput* output) const = 0;
+  // The parameter key that makes this controller model the input limit ū (h(v) = ū tanh(v/ū)
+  // and the like), so that it needs a finite one; "" when it does not. The run refuses such a
+  // controller on a plant without saturation, naming this key.
+  virtual std::string InputLimitKey() const { return ""; }
   // Maps a state produced by a discrete integration step back into the set the continuous
   // law keeps invariant (‖θ̂‖ ≤ θM, δ ≥ 0, …). Default: no constraint.
   virtual void ProjectState(Eigen::VectorXd* /*state*/) const {}

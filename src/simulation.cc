@@ -23,11 +23,25 @@ long UpdateCount(const SimulationOptions& options, int order) {
   return static_cast<long>(std::floor(options.duration / options.control_period + 1e-9));
 }
 
+// One control period of the controller state (controller.h: state_rate).
+void StepControllerState(const ControlOutput& out, double T, Eigen::VectorXd* s) {
+  for (Eigen::Index i = 0; i < s->size(); ++i) {
+    const double a = out.state_rate[i];
+    if (a == 0.0) {
+      (*s)[i] += T * out.state_dot[i];
+    } else {
+      const double b = out.state_dot[i] - a * (*s)[i];
+      (*s)[i] = (*s)[i] * std::exp(a * T) + b * (std::expm1(a * T) / a);
+    }
+  }
+}
+
 }  // namespace
 
 ControlOutput SizedOutput(const Controller& controller) {
   ControlOutput out;
   out.state_dot = Eigen::VectorXd::Zero(controller.states().size());
+  out.state_rate = Eigen::VectorXd::Zero(controller.states().size());
   out.signals = Eigen::VectorXd::Zero(controller.signals().size());
   return out;
 }
@@ -66,7 +80,7 @@ RunMetrics Simulate(Plant& plant, const Controller& controller, const Simulation
       recorder.End(RunStatus::kDiverged, t, "plant", 0.0, *plant.fault());
       break;
     }
-    s += T * out.state_dot;
+    StepControllerState(out, T, &s);
     controller.ProjectState(&s);
   }
   const bool completed = k == updates && recorder.running();

@@ -65,7 +65,7 @@ PpcBackstepping::PpcBackstepping(const PpcParams& params, int plant_order) : par
   }
   if (p.saturation) {
     if (n_ == 1) throw ParameterError("saturation", "Table II needs n >= 2 (the compensator ξ enters z_n, n > 1)");
-    RequirePositive(p.lambda, "lambda", " in 1/s");
+    if (p.compensator) RequirePositive(p.lambda, "lambda", " in 1/s");
   }
   if (p.decay == DecayLaw::kAdaptive) {
     RequirePositive(p.rho1, "rho1", "");
@@ -92,7 +92,7 @@ void PpcBackstepping::DeclareOutputs() {
     delta_index_ = states_.Add("delta", "1/s");
     mu0_index_ = states_.Add("mu0", "-");
   }
-  if (p.saturation) xi_index_ = states_.Add("xi", "[u]");
+  if (p.saturation && p.compensator) xi_index_ = states_.Add("xi", "[u]");
   if (p.psi_form == PsiForm::kRate && adaptive) psi_index_ = states_.Add("Psi", "-");
 
   slots_.P = signals_.Add(OutputRole::kFunnel, "[x1]");
@@ -100,7 +100,7 @@ void PpcBackstepping::DeclareOutputs() {
   slots_.psi = signals_.Add("Psi", "-");
   slots_.delta = signals_.Add(OutputRole::kDecayRate, "1/s");
   if (adaptive) slots_.delta_dot = signals_.Add("delta_dot", "1/s^2");
-  if (p.saturation) slots_.xi = signals_.Add("xi", "[u]");
+  if (xi_index_ >= 0) slots_.xi = signals_.Add("xi", "[u]");
   slots_.zeta = signals_.Add("zeta", "-");
   slots_.z1 = signals_.Add("z1", "-");
   if (n_ == 2) {
@@ -161,10 +161,10 @@ void PpcBackstepping::ProjectState(Eigen::VectorXd* s) const {
   if (psi_index_ >= 0) (*s)[psi_index_] = std::clamp((*s)[psi_index_], params_.psi_inf, 1.0);
 }
 
-double PpcBackstepping::DeltaDot(double abs_e, double p, double P, double delta) const {
-  if (p <= params_.psi_inf) return 0.0;
-  if (!params_.saturation || abs_e <= p) return Delta1(abs_e / p, params_.rho1);  // (11), (16) first case
-  return Delta2(abs_e, p, P, params_.rho2) * delta;                               // (16) second case
+PpcBackstepping::DecayRateLaw PpcBackstepping::DeltaLaw(double abs_e, double p, double P) const {
+  if (p <= params_.psi_inf) return {};
+  if (!params_.saturation || abs_e <= p) return {Delta1(abs_e / p, params_.rho1), 0.0};  // (11), (16) first case
+  return {0.0, Delta2(abs_e, p, P, params_.rho2)};                                      // (16) second case
 }
 
 double PpcBackstepping::DeltaDdot(double abs_e, double abs_e_dot, double p, double P, double p_dot, double P_dot,
@@ -197,7 +197,8 @@ void PpcBackstepping::Evaluate(const ControlContext& c, const Eigen::VectorXd& s
   const double P = PerformanceI(psi, a_);
   const double s0 = adaptive ? SInverse(s[mu0_index_]) : 0.0;
   const double pif = adaptive ? PerformanceI(psi * s0, a_) : INFINITY;
-  const double delta_dot = adaptive ? DeltaDot(abs_e, pif, P, delta) : 0.0;
+  const DecayRateLaw delta_law = adaptive ? DeltaLaw(abs_e, pif, P) : DecayRateLaw{};
+  const double delta_dot = delta_law.Dot(delta);
   const double q_dot = delta_dot * t + delta;  // d(δ t)/dt, literal form
   const double psi_dot = psi_index_ >= 0 ? -delta * (psi - p.psi_inf) : -one_minus * decay * q_dot;
   const double beta = 1.0 / psi;
@@ -220,7 +221,10 @@ void PpcBackstepping::Evaluate(const ControlContext& c, const Eigen::VectorXd& s
     omega2 = p.phi2 * c.x - f.d_x1 * f.phi1;
     tau += omega2 * z2;
   }
-  const Eigen::VectorXd theta_dot = f.violated ? Eigen::VectorXd::Zero(r_) : Project(theta, p.gamma * tau);
+  const Eigen::VectorXd gamma_tau = p.gamma * tau;
+  const Eigen::VectorXd theta_dot = f.violated ? Eigen::VectorXd::Zero(r_) : Project(theta, gamma_tau);
+  // θ̂̇ in v's term ∂α1/∂θ̂·θ̂̇: the update as integrated, or Γτ2 as Table II prints it.
+  const Eigen::VectorXd& theta_dot_in_v = p.adaptation_term == AdaptationTerm::kProjected ? theta_dot : gamma_tau;
 
   double delta_ddot = 0.0;
   if (f.violated) {
@@ -243,13 +247,18 @@ void PpcBackstepping::Evaluate(const ControlContext& c, const Eigen::VectorXd& s
     const double kappa = p.nonlinear_damping ? 1.0 : 0.0;
     v = -p.c[1] * z2 - f.mu1 * f.z1 - p.lambda * xi * (xi_index_ >= 0 ? 1.0 : 0.0) - theta.dot(omega2) +
         f.d_x1 * c.x[1] + f.d_yd * yd_dot + f.d_yd_dot * yd_ddot + f.d_beta * beta_dot + f.d_beta_dot * beta_ddot +
-        f.d_theta_hat.dot(theta_dot) - kappa * (f.d_x1 * f.d_x1 + 1.0) * z2;
+        f.d_theta_hat.dot(theta_dot_in_v) - kappa * (f.d_x1 * f.d_x1 + 1.0) * z2;
   }
 
   out->v = v;
   out->state_dot.setZero();
   out->state_dot.head(r_) = theta_dot;
-  if (adaptive) out->state_dot[delta_index_] = delta_dot;
+  out->state_rate.setZero();
+  if (adaptive) {
+    out->state_dot[delta_index_] = delta_dot;
+    // Exact over the period in the Δ2 case (δ·exp(TΔ2) > 0); forward Euler can cross zero.
+    if (p.delta_update == DeltaUpdate::kExponential) out->state_rate[delta_index_] = delta_law.rate;
+  }
   if (xi_index_ >= 0) {
     const double h = c.input_limit * std::tanh(v / c.input_limit);
     out->state_dot[xi_index_] = -p.lambda * xi + h - v;

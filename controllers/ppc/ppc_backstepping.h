@@ -56,6 +56,8 @@ namespace ppcbed::ppc {
 enum class DecayLaw { kAdaptive, kFixed };  // sappc, gppc
 enum class PsiForm { kLiteral, kRate };
 enum class DeltaDdot { kModel, kNeglect };
+enum class AdaptationTerm { kProjected, kTable };
+enum class DeltaUpdate { kExponential, kEuler };
 
 struct PpcParams {
   DecayLaw decay = DecayLaw::kAdaptive;
@@ -66,11 +68,14 @@ struct PpcParams {
   Eigen::VectorXd theta_hat0;
   Eigen::MatrixXd phi1, phi2;  // r × n
   bool saturation = true;
+  bool compensator = true;  // ξ of (17) in z_n (saturation only)
   double lambda = 0.0;
   bool nonlinear_damping = false;
   PsiForm psi_form = PsiForm::kRate;
   double rho1 = 0.0, rho2 = 0.0, eps0 = 0.0;
   DeltaDdot delta_ddot = DeltaDdot::kModel;
+  AdaptationTerm adaptation_term = AdaptationTerm::kProjected;
+  DeltaUpdate delta_update = DeltaUpdate::kExponential;
   double delta = 0.0;  // gppc
 };
 
@@ -82,6 +87,7 @@ class PpcBackstepping final : public Controller {
   Eigen::VectorXd InitialState(const ControlContext& context) const override;
   void Evaluate(const ControlContext& context, const Eigen::VectorXd& state, ControlOutput* output) const override;
   void ProjectState(Eigen::VectorXd* state) const override;
+  std::string InputLimitKey() const override { return params_.saturation ? "saturation" : ""; }
 
   // Projection of Krstić et al. for the ball ‖θ̂‖ ≤ θM: Γτ, minus its outward normal part
   // when θ̂ is on (or beyond) the boundary and Γτ points out.
@@ -91,8 +97,12 @@ class PpcBackstepping final : public Controller {
   const PpcParams& params() const { return params_; }
 
  private:
-  // δ̇ from law (16) (saturation) or (11).
-  double DeltaDot(double abs_e, double p, double P, double delta) const;
+  // δ̇ = gain + rate·δ from law (16) (saturation) or (11); rate ≠ 0 only in (16)'s Δ2 case.
+  struct DecayRateLaw {
+    double gain = 0.0, rate = 0.0;
+    double Dot(double delta) const { return gain + rate * delta; }
+  };
+  DecayRateLaw DeltaLaw(double abs_e, double p, double P) const;
   // δ̈: the δ law differentiated along the trajectory; abs_e_dot = d|e|/dt.
   double DeltaDdot(double abs_e, double abs_e_dot, double p, double P, double p_dot, double P_dot, double delta,
                    double delta_dot) const;

@@ -74,6 +74,16 @@ double BuildOdePlant(PreparedRun* run, YamlSection& root) {
   return control_period;
 }
 
+// A controller that models ū (e.g. h(v) = ū tanh(v/ū)) computes ∞·tanh(v/∞) = NaN without one.
+void RequireInputLimitIfModelled(const Controller& controller, const Plant& plant, const Scenario& s,
+                                 YamlSection& root) {
+  const std::string key = controller.InputLimitKey();
+  if (key.empty() || std::isfinite(plant.input_limit())) return;
+  const std::string limit_key = s.engine == "ode" ? "ode.input_limit" : "the model's actuator";
+  root.Fail("controller." + key, "is on, which models the input limit ū, but the plant has none (" + limit_key +
+                                     " is .inf); give a finite " + limit_key + " or set controller." + key + ": false");
+}
+
 }  // namespace
 
 std::unique_ptr<Controller> MakeScenarioController(YamlSection& root, int plant_order) {
@@ -95,6 +105,7 @@ PreparedRun PrepareRun(const std::string& scenario_file, const std::vector<std::
 
   run.controller = MakeScenarioController(root, run.plant->order());
   run.controller_name = run.controller->name();
+  RequireInputLimitIfModelled(*run.controller, *run.plant, s, root);
 
   run.options.duration = s.duration;
   run.options.control_period = control_period;

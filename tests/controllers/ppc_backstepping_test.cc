@@ -122,9 +122,7 @@ TEST_P(LyapunovIdentityTest, VDotEqualsMinusSumOfCkZkSquared) {
   const int z1i = index("z1"), z2i = index("z2");
   const Eigen::Matrix2d gamma_inv = p.gamma.inverse();
 
-  ControlOutput out;
-  out.state_dot.resize(controller.states().size());
-  out.signals.resize(static_cast<Eigen::Index>(names.size()));
+  ControlOutput out = SizedOutput(controller);
   auto evaluate = [&](double t, const Eigen::Vector2d& x, const Eigen::VectorXd& s) {
     ControlContext c;
     c.t = t;
@@ -198,6 +196,121 @@ INSTANTIATE_TEST_SUITE_P(
              (std::get<1>(test_info.param) == PsiForm::kRate ? "Rate" : "Literal") +
              (std::get<2>(test_info.param) ? "Damped" : "");
     });
+
+// E2's plant class (r = 1, φ1 = x1, θM = 2) under Table II: ∂α1/∂θ̂ ≠ 0, so the θ̂̇ in v matters.
+PpcParams E2Params() {
+  PpcParams p = MsdParams(DecayLaw::kAdaptive);
+  p.c = {5, 10};
+  p.gamma = Eigen::MatrixXd::Identity(1, 1);
+  p.psi_inf = 0.05;
+  p.theta_max = 2;
+  p.theta_hat0 = Eigen::VectorXd::Zero(1);
+  p.phi1 = Eigen::MatrixXd(1, 2);
+  p.phi1 << 1, 0;
+  p.phi2 = Eigen::MatrixXd::Zero(1, 2);
+  p.saturation = true;
+  p.lambda = 5;
+  p.rho1 = 2;
+  p.rho2 = 10;
+  return p;
+}
+
+ControlContext E2Context(double t, double x1, double x2) {
+  ControlContext c;
+  c.t = t;
+  c.x = Eigen::Vector2d(x1, x2);
+  c.input_limit = 20;
+  return c;  // y_d = 0
+}
+
+int StateIndex(const Controller& controller, const std::string& name) {
+  const auto names = controller.states().names();
+  return static_cast<int>(std::find(names.begin(), names.end(), name) - names.begin());
+}
+
+// adaptation_term: the projected update and Table II's Γτ2 give the same v while the
+// projection is inactive, and differ exactly when θ̂ is on ‖θ̂‖ = θM with Γτ pointing out.
+TEST(PpcBacksteppingTest, AdaptationTermMattersOnlyWhenTheProjectionActs) {
+  PpcParams p = E2Params();
+  const PpcBackstepping projected(p, 2);
+  p.adaptation_term = AdaptationTerm::kTable;
+  const PpcBackstepping table(p, 2);
+  const ControlContext c = E2Context(0.2, 1.5, -0.5);
+  Eigen::VectorXd s = projected.InitialState(E2Context(0, 1.5, -0.5));
+  ControlOutput a = SizedOutput(projected), b = SizedOutput(table);
+  s[0] = 0.5;
+  projected.Evaluate(c, s, &a);
+  table.Evaluate(c, s, &b);
+  EXPECT_EQ(a.v, b.v) << "inside the ball";
+  int active = 0, inactive = 0;
+  for (double x1 : {-1.5, -0.5, 0.5, 1.5}) {
+    for (double bound : {2.0, -2.0}) {
+      s[0] = bound;
+      const ControlContext at = E2Context(0.2, x1, -0.5);
+      projected.Evaluate(at, s, &a);
+      table.Evaluate(at, s, &b);
+      ASSERT_EQ(a.state_dot[0], b.state_dot[0]) << "both integrate the projected update";
+      if (a.state_dot[0] == 0.0) {  // r = 1 on the bound: the projection removes all of an outward Γτ
+        EXPECT_NE(a.v, b.v) << "x1 = " << x1 << ", θ̂ = " << bound;
+        ++active;
+      } else {
+        EXPECT_EQ(a.v, b.v) << "x1 = " << x1 << ", θ̂ = " << bound << ": Γτ points inward";
+        ++inactive;
+      }
+    }
+  }
+  EXPECT_GT(active, 0);
+  EXPECT_GT(inactive, 0);
+}
+
+// delta_update: in (16)'s Δ2 case δ̇ = Δ2·δ is declared linear in δ (state_rate = Δ2), so
+// the loop steps δ·e^{TΔ2} > 0; with `euler` it is not, and near P one Euler step
+// δ(1 + TΔ2) can be negative. In double precision P − |e| ≥ ulp(P), so Δ2 ≥ ϱ2·ln(2e-16)
+// ≈ −36.0·ϱ2: Euler crosses zero only when T·ϱ2 > 0.028 (ϱ2 = 100 here; E2's ϱ2 = 10 at
+// T = 1 ms cannot).
+TEST(PpcBacksteppingTest, DecayRateInTheDelta2CaseIsSteppedExactly) {
+  PpcParams p = E2Params();
+  p.rho2 = 100;
+  const PpcBackstepping exact(p, 2);
+  p.delta_update = DeltaUpdate::kEuler;
+  const PpcBackstepping euler(p, 2);
+  const int delta = StateIndex(exact, "delta"), psi = StateIndex(exact, "Psi");
+  Eigen::VectorXd s = exact.InitialState(E2Context(0, 5, 0));
+  s[delta] = 2.0;
+  s[psi] = 0.6;
+  ControlOutput out = SizedOutput(exact);
+  exact.Evaluate(E2Context(0.5, 0, 0), s, &out);
+  const auto signals = exact.signals();
+  const double P = out.signals[signals.Find(OutputRole::kFunnel)];
+  const double pif = out.signals[signals.Find(OutputRole::kFunnelIndex)];
+  ASSERT_LT(pif, P);
+  const double e = P - 1e-9 * (P - pif);  // p < |e| < P, next to P
+  exact.Evaluate(E2Context(0.5, e, 0), s, &out);
+  const double delta2 = p.rho2 * std::log((P - e) / (P - pif));
+  EXPECT_NEAR(out.state_rate[delta], delta2, 1e-6 * std::abs(delta2));  // P − e: rounding 1e-16/1e-9
+  EXPECT_EQ(out.state_dot[delta], out.state_rate[delta] * 2.0);
+  EXPECT_LT(1.0 + 1e-3 * delta2, 0.0) << "a 1 ms Euler step would make δ negative";
+  ControlOutput by_euler = SizedOutput(euler);
+  euler.Evaluate(E2Context(0.5, e, 0), s, &by_euler);
+  EXPECT_EQ(by_euler.state_rate[delta], 0.0);
+  EXPECT_EQ(by_euler.state_dot[delta], out.state_dot[delta]);
+  EXPECT_EQ(by_euler.v, out.v);
+}
+
+// compensator: false is Table II without ξ: no ξ state or signal, no λ needed.
+TEST(PpcBacksteppingTest, BaselineWithoutCompensatorHasNoXi) {
+  PpcParams p = E2Params();
+  p.decay = DecayLaw::kFixed;
+  p.delta = 0.05;
+  p.compensator = false;
+  p.lambda = 0;
+  const PpcBackstepping controller(p, 2);
+  EXPECT_EQ(StateIndex(controller, "xi"), static_cast<int>(controller.states().size()));
+  const auto names = controller.signals().names();
+  EXPECT_EQ(std::find(names.begin(), names.end(), "xi"), names.end());
+  p.compensator = true;
+  EXPECT_EQ(ConstructorError(p), "lambda: must be a positive number in 1/s (got 0)");
+}
 
 }  // namespace
 }  // namespace ppcbed::ppc

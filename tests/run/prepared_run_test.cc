@@ -67,6 +67,21 @@ TEST(PreparedRunTest, ScenarioUMaxMustAgreeWithTheModel) {
   EXPECT_EQ(PrepareError({"plant.input_limit=20"}), "");
 }
 
+// h(v) = ū tanh(v/ū) is NaN for ū = ∞: refused at load, naming both keys, not a run that
+// "diverges" at t = 0.
+TEST(PreparedRunTest, SaturationOnAPlantWithoutInputLimitIsRefused) {
+  const std::string e2 = SourcePath("scenarios/paper/e2_sappc.yaml");
+  std::string message;
+  try {
+    PrepareRun(e2, {"ode.input_limit=.inf"});
+  } catch (const ConfigError& error) {
+    message = error.what();
+  }
+  EXPECT_NE(message.find("controller.saturation: is on"), std::string::npos) << message;
+  EXPECT_NE(message.find("ode.input_limit is .inf"), std::string::npos) << message;
+  EXPECT_NO_THROW(PrepareRun(e2, {"ode.input_limit=.inf", "controller.saturation=false"}));
+}
+
 TEST(PreparedRunTest, ModelAndBindingErrorsAreNamed) {
   EXPECT_NE(PrepareError({"model=/nonexistent.xml"}).find("/nonexistent.xml"), std::string::npos);
   EXPECT_NE(PrepareError({"plant.joint=hinge"}).find("no joint named 'hinge'"), std::string::npos);

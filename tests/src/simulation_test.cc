@@ -58,6 +58,24 @@ class ScriptedController final : public Controller {
   }
 };
 
+// ṡ = a·s + b, s(0) = 1, optionally declaring its linear part a through state_rate.
+class LinearStateController final : public Controller {
+ public:
+  double a = -3000.0, b = 0.5;
+  bool declare_rate = true;
+  LinearStateController() {
+    states_.Add("s", "-");
+    signals_.Add("s", "-");
+  }
+  std::string name() const override { return "linear"; }
+  Eigen::VectorXd InitialState(const ControlContext&) const override { return Eigen::VectorXd::Ones(1); }
+  void Evaluate(const ControlContext&, const Eigen::VectorXd& s, ControlOutput* out) const override {
+    out->v = 0.0;
+    out->state_dot[0] = a * s[0] + b;
+    out->state_rate[0] = declare_rate ? a : 0.0;
+    out->signals[0] = s[0];
+  }
+};
 
 SimulationOptions Options(double duration, double period) {
   SimulationOptions o;
@@ -156,6 +174,27 @@ TEST(SimulationTest, StopRequestEndsAsInterrupted) {
   const RunMetrics m = Simulate(plant, controller, options, nullptr);
   EXPECT_EQ(m.status, RunStatus::kInterrupted);
   EXPECT_EQ(m.control_updates, 0);
+}
+
+// A state declared linear in itself is stepped exactly over the period (with its b held):
+// s_k = s∞ + (1 − s∞)·e^{a k T}, s∞ = −b/a, even where forward Euler (|aT| = 3 > 2) would
+// oscillate with growing amplitude and change sign.
+TEST(SimulationTest, DeclaredLinearStateIsSteppedExactly) {
+  DoubleIntegrator plant(0.001);
+  LinearStateController controller;
+  testing::TraceCapture sink;
+  Simulate(plant, controller, Options(0.01, 0.001), &sink);
+  const double s_inf = -controller.b / controller.a;
+  for (size_t k = 0; k < sink.rows.size(); ++k) {
+    const double exact = s_inf + (1.0 - s_inf) * std::exp(controller.a * 0.001 * static_cast<double>(k));
+    EXPECT_NEAR(sink.rows[k].back(), exact, 1e-15 + 1e-12 * std::abs(exact)) << k;
+    EXPECT_GT(sink.rows[k].back(), 0.0);
+  }
+  controller.declare_rate = false;  // the same law by forward Euler: s_1 = 1 + T(a + b) < 0
+  testing::TraceCapture euler;
+  Simulate(plant, controller, Options(0.01, 0.001), &euler);
+  EXPECT_NEAR(euler.rows[1].back(), 1.0 + 0.001 * (controller.a + controller.b), 1e-12);
+  EXPECT_LT(euler.rows[1].back(), 0.0);
 }
 
 }  // namespace
