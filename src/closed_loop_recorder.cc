@@ -82,7 +82,24 @@ bool ClosedLoopRecorder::OutputOk(double t, double e, const ControlOutput& out) 
     End(RunStatus::kDiverged, t, bad_name_ + " derivative", bad_value_, "controller state derivative is not finite");
     return false;
   }
-  return true;
+  return FunnelBounded(t, out);
+}
+
+// Theorem 3 needs P bounded. P(0) = ∞ (global PPC), so the bound is the first finite P after
+// t = 0: the widest funnel the design ever prescribed. A funnel that opens past it has lost
+// the prescribed performance it started with, however far |e| stays inside.
+bool ClosedLoopRecorder::FunnelBounded(double t, const ControlOutput& out) {
+  if (funnel_ < 0 || t <= 0) return true;
+  const double P = out.signals[funnel_];
+  if (!std::isfinite(P)) return true;
+  if (!funnel_bound_) {
+    funnel_bound_ = P;
+    return true;
+  }
+  if (P <= *funnel_bound_) return true;
+  End(RunStatus::kUnbounded, t, "P", P,
+      "the funnel reopened wider than at the first update after t = 0 (P = " + FormatDouble(*funnel_bound_) + ")");
+  return false;
 }
 
 void ClosedLoopRecorder::Record(double t, const Eigen::VectorXd& x, double yd, double v, double u,
@@ -107,7 +124,11 @@ void ClosedLoopRecorder::Record(double t, const Eigen::VectorXd& x, double yd, d
   if (std::abs(e) > options_.settling_band) last_outside_band_ = t;
   if (funnel_ >= 0) {
     const double P = signals[funnel_];
-    if (std::isfinite(P) && P > 0) m.max_e_over_P = std::max(m.max_e_over_P, std::abs(e) / P);
+    if (std::isfinite(P) && P > 0) {
+      m.max_e_over_P = std::max(m.max_e_over_P, std::abs(e) / P);
+      narrowest_P_ = std::min(narrowest_P_, P);
+      m.funnel_reopening = std::max(m.funnel_reopening, P / narrowest_P_);
+    }
   }
   last_e_ = e;
   last_signals_ = signals;  // named only in Finish: no string work per row

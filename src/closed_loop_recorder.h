@@ -4,6 +4,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,7 +30,8 @@ class ClosedLoopRecorder {
   bool StopRequested(double t);
   // False (and the run's end recorded) when the plant state is not finite or out of range.
   bool StateOk(double t, const Eigen::VectorXd& x);
-  // False (and the run's end recorded) when the controller left the funnel or produced NaN.
+  // False (and the run's end recorded) when the controller left the funnel, its funnel
+  // reopened past the first finite P after t = 0, or it produced NaN.
   bool OutputOk(double t, double e, const ControlOutput& out);
   // One trace row: the state at t, the command and the input applied from t on.
   void Record(double t, const Eigen::VectorXd& x, double yd, double v, double u, const Eigen::VectorXd& signals);
@@ -39,6 +42,8 @@ class ClosedLoopRecorder {
   RunMetrics Finish(bool completed, double end_time, double e_end, std::vector<std::string> warnings);
 
  private:
+  bool FunnelBounded(double t, const ControlOutput& out);
+
   const SimulationOptions& options_;
   double u_max_;
   TraceSink* trace_;
@@ -47,6 +52,8 @@ class ClosedLoopRecorder {
   const OutputLayout& signals_;
   const OutputLayout& internal_;
   int funnel_;  // index of the kFunnel signal, or -1
+  std::optional<double> funnel_bound_;  // first finite P after t = 0
+  double narrowest_P_ = INFINITY;       // min P so far
   RunMetrics metrics_;
   std::vector<double> row_;
   long saturated_ = 0;

@@ -9,6 +9,7 @@ const char* ToString(RunStatus status) {
     case RunStatus::kOk: return "ok";
     case RunStatus::kViolated: return "violated";
     case RunStatus::kDiverged: return "diverged";
+    case RunStatus::kUnbounded: return "unbounded";
     case RunStatus::kInterrupted: return "interrupted";
   }
   return "?";

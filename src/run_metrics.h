@@ -9,7 +9,8 @@
 
 namespace ppcbed {
 
-enum class RunStatus { kOk, kViolated, kDiverged, kInterrupted };
+// kUnbounded: the funnel P reopened wider than at the first update after t = 0 (docs/errors.md).
+enum class RunStatus { kOk, kViolated, kDiverged, kUnbounded, kInterrupted };
 const char* ToString(RunStatus status);
 
 struct RunMetrics {
@@ -23,6 +24,7 @@ struct RunMetrics {
 
   bool has_funnel = false;
   double max_e_over_P = 0.0;       // max over rows of |e|/P (P(0) = ∞ gives 0)
+  double funnel_reopening = 1.0;   // max over rows of P(t) / min_{s≤t} P(s): 1 = never reopened
   double peak_abs_u = 0.0;         // N, applied
   double peak_abs_v = 0.0;         // N, commanded
   double iae = 0.0;                // ∫|e| dt, m·s (rectangle rule at the control period)

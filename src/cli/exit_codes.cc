@@ -14,6 +14,7 @@ int ExitCodeFor(RunStatus status) {
     case RunStatus::kOk: return kExitOk;
     case RunStatus::kViolated: return kExitViolated;
     case RunStatus::kDiverged: return kExitDiverged;
+    case RunStatus::kUnbounded: return kExitUnbounded;
     case RunStatus::kInterrupted: return kExitInterrupted;
   }
   return kExitInternal;

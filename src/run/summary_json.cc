@@ -55,6 +55,7 @@ std::string SummaryJson(const PreparedRun& run, const RunMetrics& m, double wall
                                 : Json(nullptr);
   j["input_limit"] = run.plant->input_limit();
   j["max_e_over_P"] = m.has_funnel ? JsonNumber(m.max_e_over_P) : Json(nullptr);
+  j["funnel_reopening"] = m.has_funnel ? JsonNumber(m.funnel_reopening) : Json(nullptr);
   j["peak_abs_u"] = m.peak_abs_u;
   j["peak_abs_v"] = JsonNumber(m.peak_abs_v);
   j["settling_band"] = m.settling_band;

@@ -82,6 +82,22 @@ TEST(PreparedRunTest, SaturationOnAPlantWithoutInputLimitIsRefused) {
   EXPECT_NO_THROW(PrepareRun(e2, {"ode.input_limit=.inf", "controller.saturation=false"}));
 }
 
+// E2 from x1(0) = 5 m: under the literal reading δ(t) falls, the funnel reopens from 0.74 to
+// 2·10⁴ with |e| following it to 3·10³ m — never "violated", so it used to end "ok". The rate
+// reading's funnel only shrinks.
+TEST(PreparedRunTest, AFunnelThatReopensWithoutBoundEndsUnbounded) {
+  const std::string e2 = SourcePath("scenarios/paper/e2_sappc.yaml");
+  PreparedRun literal = PrepareRun(e2, {"initial.x1=5", "controller.psi_form=literal"});
+  const RunMetrics m = SimulatePrepared(literal, nullptr, nullptr);
+  EXPECT_EQ(m.status, RunStatus::kUnbounded) << m.reason;
+  EXPECT_EQ(m.failure_signal, "P");
+  EXPECT_GT(m.funnel_reopening, 1e4);
+  PreparedRun rate = PrepareRun(e2, {"initial.x1=5"});
+  const RunMetrics r = SimulatePrepared(rate, nullptr, nullptr);
+  EXPECT_EQ(r.status, RunStatus::kOk);
+  EXPECT_EQ(r.funnel_reopening, 1.0);
+}
+
 TEST(PreparedRunTest, ModelAndBindingErrorsAreNamed) {
   EXPECT_NE(PrepareError({"model=/nonexistent.xml"}).find("/nonexistent.xml"), std::string::npos);
   EXPECT_NE(PrepareError({"plant.joint=hinge"}).find("no joint named 'hinge'"), std::string::npos);

@@ -197,5 +197,32 @@ TEST(SimulationTest, DeclaredLinearStateIsSteppedExactly) {
   EXPECT_LT(euler.rows[1].back(), 0.0);
 }
 
+// P(t) = 2 + (t − 0.503)² after t = 0 (∞ at t = 0): it shrinks to 2 and reopens; the run
+// ends "unbounded" at the first update where P exceeds its value at t = T = 0.01 (2.2430...),
+// which is t = 1.00 (the tie would be at t = 0.996).
+class ReopeningFunnel final : public Controller {
+ public:
+  ReopeningFunnel() { signals_.Add(OutputRole::kFunnel, "[x1]"); }
+  std::string name() const override { return "reopening"; }
+  Eigen::VectorXd InitialState(const ControlContext&) const override { return Eigen::VectorXd(); }
+  void Evaluate(const ControlContext& c, const Eigen::VectorXd&, ControlOutput* out) const override {
+    out->v = 0.0;
+    out->signals[0] = c.t > 0 ? 2.0 + (c.t - 0.503) * (c.t - 0.503) : INFINITY;
+  }
+};
+
+TEST(SimulationTest, FunnelReopeningPastItsFirstWidthIsUnbounded) {
+  DoubleIntegrator plant(0.01);
+  ReopeningFunnel controller;
+  SimulationOptions options = Options(2.0, 0.01);
+  options.x0 = Eigen::Vector2d(0.1, 0.0);
+  const RunMetrics m = Simulate(plant, controller, options, nullptr);
+  EXPECT_EQ(m.status, RunStatus::kUnbounded);
+  ASSERT_TRUE(m.failure_time.has_value());
+  EXPECT_NEAR(*m.failure_time, 1.00, 1e-12);
+  EXPECT_EQ(m.failure_signal, "P");
+  EXPECT_NEAR(m.funnel_reopening, (2.0 + 0.487 * 0.487) / 2.0, 1e-4) << "P(0.99)/P(0.50), the last recorded row";
+}
+
 }  // namespace
 }  // namespace ppcbed
