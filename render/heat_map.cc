@@ -17,12 +17,13 @@ constexpr int kPlot = 420;     // plot area, px
 constexpr int kLeft = 110, kTop = 70, kBottom = 80, kGap = 60, kBar = 150;
 const cv::Scalar kInk(30, 30, 30), kMissing(215, 215, 215), kWhite(255, 255, 255);
 
-// Status colours (BGR): ok green, violated orange, diverged dark red, invalid purple,
-// interrupted grey.
+// Status colours (BGR): ok green, violated orange, diverged dark red, unbounded yellow,
+// invalid purple, interrupted grey.
 cv::Scalar CategoryColour(const std::string& name) {
   if (name == "ok") return {90, 170, 60};
   if (name == "violated") return {40, 140, 245};
   if (name == "diverged") return {40, 40, 170};
+  if (name == "unbounded") return {40, 200, 230};
   if (name == "invalid") return {160, 60, 150};
   return {150, 150, 150};
 }

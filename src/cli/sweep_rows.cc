@@ -22,7 +22,7 @@ const std::vector<std::string>& SweepMetricColumns() {
 }
 
 const std::vector<std::string>& SweepStatuses() {
-  static const std::vector<std::string> statuses = {"ok", "violated", "diverged", "interrupted", "invalid"};
+  static const std::vector<std::string> statuses = {"ok", "violated", "diverged", "unbounded", "interrupted", "invalid"};
   return statuses;
 }
 
