@@ -29,13 +29,21 @@
 //   theta_hat0   [-]       θ̂(0), ‖θ̂(0)‖ ≤ θM (default 0)
 //   phi1, phi2   [-]       regressor matrices Φ_i (r rows, n columns): φ_i = Φ_i x; Φ1 may
 //                          only use x1 (strict-feedback form)
-//   saturation   bool      Table II (ξ compensator, law (16)) or Table I (no ξ, law (11))
-//   lambda       [1/s]     λ > 0 of the compensator (saturation only)
+//   saturation   bool      Table II (ξ compensator, law (16)) or Table I (no ξ, law (11));
+//                          needs a finite ū (PrepareRun refuses ū = ∞: InputLimitKey)
+//   compensator  bool      with saturation: ξ in z2 (default true). The paper gives ξ to its
+//                          own design only; gppc carries it too unless this is false
+//   lambda       [1/s]     λ > 0 of the compensator (saturation with ξ only)
 //   nonlinear_damping bool κ above
 //   psi_form     literal | rate
+//   adaptation_term projected | table: θ̂̇ in ∂α1/∂θ̂·θ̂̇ is Proj(Γτ2) (exact cancellation)
+//                or Γτ2 as Table II prints it; equal while the projection is inactive
 //   sappc only:  rho1 [1/s²] ϱ1 > 0, rho2 [1/s] ϱ2 > 0 (saturation only), eps0 [-] ε0 ≥ 0,
 //                delta_ddot: model | neglect — δ̈ (for β̈) from differentiating the δ law
 //                along the model with θ̂ for θ and d = 0, or taken as 0
+//                delta_update: exponential | euler — in (16)'s Δ2 case δ̇ = Δ2·δ is
+//                declared linear (ControlOutput::state_rate), so the loop steps δ·e^{TΔ2};
+//                euler leaves it to forward Euler, δ(1 + TΔ2), clamped at 0
 //   gppc only:   delta [1/s] > 0
 // Internal state: θ̂ (r), then δ and μ0 (sappc; μ0 is fixed at t = 0 from the initial
 // state, derivative 0), ξ (saturation), Ψ (psi_form = rate).

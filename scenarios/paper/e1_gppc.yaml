@@ -2,6 +2,8 @@
 # baseline with a constant delta = 0.01. The paper gives no initial errors: `ppcbed paper`
 # runs x1(0) = e(0) in {0.5, 1, 2, 5, 10} (10 to 200 times Psi_inf; the plant is odd-symmetric,
 # so negative errors mirror these).
+# Readings used (defaults; docs/derivation.md §7): psi_form rate (the funnel only shrinks,
+# never relaxes), nonlinear_damping off (kappa = 0), adaptation_term projected.
 engine: ode
 ode:
   theta: [1]

@@ -2,6 +2,9 @@
 # proposed controller with law (11) (Table I). The paper gives no initial errors: `ppcbed paper`
 # runs x1(0) = e(0) in {0.5, 1, 2, 5, 10} (10 to 200 times Psi_inf; the plant is odd-symmetric,
 # so negative errors mirror these).
+# Readings used (defaults; docs/derivation.md §7): psi_form rate (the funnel only shrinks,
+# never relaxes), nonlinear_damping off (kappa = 0), adaptation_term projected,
+# delta_update exponential.
 engine: ode
 ode:
   theta: [1]

@@ -1,6 +1,9 @@
 # E2 (paper Fig. 2): x1' = x2 + theta x1, x2' = u, theta = 1 (open-loop unstable), |u| <= 20,
 # y_d = 0, x2(0) = 0, proposed controller (Table II, law (16)). The paper gives no x1(0):
 # `ppcbed paper` scans it; 1.0 here.
+# Readings used (defaults; docs/derivation.md §7): psi_form rate (the funnel only shrinks,
+# never relaxes), nonlinear_damping off (kappa = 0), adaptation_term projected,
+# delta_update exponential, Table II with the compensator xi.
 engine: ode
 ode:
   theta: [1]

@@ -1,4 +1,7 @@
 # E3 (paper Fig. 3): the MSD from x1(0) = +0.6 m, e(0) = 1.2 m, baseline (fixed delta = 3).
+# Readings used (defaults; docs/derivation.md §7): psi_form rate (the funnel only shrinks,
+# never relaxes), nonlinear_damping off (kappa = 0), adaptation_term projected,
+# Table II with the compensator xi (the paper gives xi to its own design; this baseline carries it too: compensator: false drops it).
 engine: mujoco                         # --set engine=ode runs the same experiment on the reference engine
 model: ../../models/msd.xml
 ode:                                   # the same MSD as the paper writes it: x2' = u - (k/m) x1 - (c/m) x2 + d

@@ -1,5 +1,8 @@
 # E4 (paper Fig. 4): the MSD from x1(0) = −0.6 m, e(0) = 0, proposed controller.
 # Parameters from paper Section V; eps0 is not given for E3 and is 0 as in E1/E2.
+# Readings used (defaults; docs/derivation.md §7): psi_form rate (the funnel only shrinks,
+# never relaxes), nonlinear_damping off (kappa = 0), adaptation_term projected,
+# delta_update exponential, Table II with the compensator xi.
 engine: mujoco                         # --set engine=ode runs the same experiment on the reference engine
 model: ../../models/msd.xml
 ode:                                   # the same MSD as the paper writes it: x2' = u - (k/m) x1 - (c/m) x2 + d

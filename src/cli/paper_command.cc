@@ -33,7 +33,16 @@ std::string Milliseconds(double seconds) { return General(seconds * 1e3) + " ms"
 struct PaperResults {
   std::vector<PaperRun> runs;
   Scan scan_sappc, scan_gppc;
+  // The same scans with the other reading of θ̂̇ in v (derivation.md §7.5).
+  std::string other_adaptation_term;
+  Scan other_sappc, other_gppc;
 };
+
+// The reading the scenarios do not use: `table` unless they set it.
+std::string OtherAdaptationTerm(const std::vector<PaperRun>& runs) {
+  const PaperRun& e2 = FindPaperRun(runs, PaperRunId("e2", "sappc", "ode", "1"));
+  return e2.Text("controller.adaptation_term") == "table" ? "projected" : "table";
+}
 
 PaperResults RunAll(PaperRunner& runner) {
   PaperResults r;
@@ -52,6 +61,10 @@ PaperResults RunAll(PaperRunner& runner) {
       for (const char* engine : {"ode", "ode-continuous"}) r.runs.push_back(runner.Run("e2", c, engine, x0));
     }
   }
+  r.other_adaptation_term = OtherAdaptationTerm(r.runs);
+  const std::vector<std::string> other = {"controller.adaptation_term=" + r.other_adaptation_term};
+  r.other_sappc = ScanE2(runner, "sappc", other);
+  r.other_gppc = ScanE2(runner, "gppc", other);
   // E3/E4: the MSD on MuJoCo and on the reference engine.
   for (const char* e : {"e3", "e4"}) {
     const double x0 = std::string(e) == "e3" ? 0.6 : -0.6;
@@ -147,6 +160,12 @@ std::string PaperMarkdown(const PaperResults& r, const std::string& cross_md, co
   md += "\n## E2: largest x1(0) each controller survives (x2(0) = " +
         General(FindPaperRun(r.runs, PaperRunId("e2", "sappc", "ode", "1")).Number("initial.x2")) + ")\n\n";
   md += ScanLine("sappc", r.scan_sappc) + ScanLine("gppc", r.scan_gppc);
+  const PaperRun& e2 = FindPaperRun(r.runs, PaperRunId("e2", "sappc", "ode", "1"));
+  md += "\nThe reading of θ̂̇ in v's term ∂α1/∂θ̂·θ̂̇ moves these limits the two readings differ "
+        "only while the projection acts, θ̂ on ‖θ̂‖ = θM with Γτ pointing out, as on E2 from large x1(0); "
+        "`controller.adaptation_term`, derivation.md §7.5). Runs above: `" +
+        e2.Text("controller.adaptation_term") + "`. With `" + r.other_adaptation_term + "`:\n\n";
+  md += ScanLine("sappc", r.other_sappc) + ScanLine("gppc", r.other_gppc);
   md += "\n## Engines compared (same controller, same " +
         Milliseconds(FindPaperRun(r.runs, PaperRunId("e3", "sappc", "ode", "")).Number("control_period")) +
         " sampled loop)\n\n" + cross_md;
@@ -169,6 +188,9 @@ Json PaperJson(const PaperResults& r, const Json& cross, const std::vector<Claim
                 {"limit", JsonNumber(s.limit)}, {"monotone", s.monotone}};
   };
   paper["e2_scan"] = {{"sappc", scan_json(r.scan_sappc)}, {"gppc", scan_json(r.scan_gppc)}};
+  paper["e2_scan_other_adaptation_term"] = {{"adaptation_term", r.other_adaptation_term},
+                                            {"sappc", scan_json(r.other_sappc)},
+                                            {"gppc", scan_json(r.other_gppc)}};
   paper["cross_engine"] = cross;
   Json claim_list = Json::array();
   for (const auto& c : claims) claim_list.push_back({{"claim", c.claim}, {"holds", c.holds}, {"evidence", c.evidence}});

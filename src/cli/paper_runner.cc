@@ -66,8 +66,10 @@ PaperRun PaperRunner::Run(const std::string& experiment, const std::string& cont
   return r;
 }
 
-RunStatus PaperRunner::Survives(const std::string& controller, double x0) {
-  PreparedRun run = PrepareRun(ScenarioFile("e2", controller), {"initial.x1=" + FormatDouble(x0)});
+RunStatus PaperRunner::Survives(const std::string& controller, double x0, const std::vector<std::string>& sets) {
+  std::vector<std::string> all = sets;
+  all.push_back("initial.x1=" + FormatDouble(x0));
+  PreparedRun run = PrepareRun(ScenarioFile("e2", controller), all);
   const RunStatus status = SimulatePrepared(run, nullptr, options_.stop).status;
   if (status == RunStatus::kInterrupted) throw PaperInterrupted{};
   return status;
@@ -85,11 +87,11 @@ const PaperRun& FindPaperRun(const std::vector<PaperRun>& runs, const std::strin
   throw std::logic_error("no paper run " + id);
 }
 
-Scan ScanE2(PaperRunner& runner, const std::string& controller) {
+Scan ScanE2(PaperRunner& runner, const std::string& controller, const std::vector<std::string>& sets) {
   Scan scan;
   double first_failure = NAN;
   for (int x = 1; x <= Scan::kScanMax; ++x) {
-    const RunStatus status = runner.Survives(controller, x);
+    const RunStatus status = runner.Survives(controller, x, sets);
     scan.grid.emplace_back(x, status);
     if (status != RunStatus::kOk && std::isnan(first_failure)) first_failure = x;
     if (status == RunStatus::kOk && !std::isnan(first_failure)) scan.monotone = false;
@@ -99,7 +101,7 @@ Scan ScanE2(PaperRunner& runner, const std::string& controller) {
   double lo = std::isnan(scan.largest_survived) ? 0.0 : scan.largest_survived, hi = first_failure;
   for (int i = 0; i < Scan::kScanBisections; ++i) {
     const double mid = 0.5 * (lo + hi);
-    (runner.Survives(controller, mid) == RunStatus::kOk ? lo : hi) = mid;
+    (runner.Survives(controller, mid, sets) == RunStatus::kOk ? lo : hi) = mid;
   }
   scan.limit = lo;
   return scan;

@@ -34,8 +34,9 @@ class PaperRunner {
   explicit PaperRunner(const PaperOptions& options) : options_(options) {}
   // engine: mujoco, ode (the sampled loop) or ode-continuous (CVODE). Throws PaperInterrupted.
   PaperRun Run(const std::string& experiment, const std::string& controller, const std::string& engine, double x0);
-  // Status of one E2 run from x1(0) = x0 (no files written). Throws PaperInterrupted.
-  RunStatus Survives(const std::string& controller, double x0);
+  // Status of one E2 run from x1(0) = x0 with overrides `sets` (no files written). Throws
+  // PaperInterrupted.
+  RunStatus Survives(const std::string& controller, double x0, const std::vector<std::string>& sets = {});
 
  private:
   std::string ScenarioFile(const std::string& experiment, const std::string& controller) const;
@@ -56,6 +57,6 @@ struct Scan {
   double limit = NAN;             // bisection between it and the first failure
   bool monotone = true;           // no survival above the first failure on the grid
 };
-Scan ScanE2(PaperRunner& runner, const std::string& controller);
+Scan ScanE2(PaperRunner& runner, const std::string& controller, const std::vector<std::string>& sets = {});
 
 }  // namespace ppcbed

@@ -64,5 +64,20 @@ TEST(PaperClaimsTest, E2ProposedSettlesFirstFromTheSameState) {
   EXPECT_LT(*proposed.settling_time, *fixed.settling_time);
 }
 
+// The reading of θ̂̇ in v (derivation.md §7.5) moves E2's limits: with Table II's Γτ2 the
+// proposed controller keeps x1(0) = 7.5 m, which it loses with the projected update (limit
+// 7.95 m against 5.43 m); the baseline barely moves (4.535 against 4.527 m). Only the projection
+// makes them differ: from 1 m, where θ̂ stays inside the ball, the runs are identical.
+TEST(PaperClaimsTest, E2LimitsDependOnTheAdaptationTerm) {
+  const std::string table = "controller.adaptation_term=table";
+  EXPECT_EQ(RunExperiment("e2_sappc", {"initial.x1=7.5", table}).status, RunStatus::kOk);
+  EXPECT_EQ(RunExperiment("e2_sappc", {"initial.x1=7.5"}).status, RunStatus::kViolated);
+  EXPECT_EQ(RunExperiment("e2_gppc", {"initial.x1=5", table}).status, RunStatus::kViolated);
+  const RunMetrics a = RunExperiment("e2_sappc", {"initial.x1=1", table});
+  const RunMetrics b = RunExperiment("e2_sappc", {"initial.x1=1"});
+  EXPECT_EQ(a.iae, b.iae);
+  EXPECT_EQ(a.peak_abs_v, b.peak_abs_v);
+}
+
 }  // namespace
 }  // namespace ppcbed
