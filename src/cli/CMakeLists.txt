@@ -7,6 +7,7 @@ add_library(ppcbed_cli
   exit_codes.cc
   list_command.cc
   ordered_row_writer.cc
+  paper_ablations.cc
   paper_claims.cc
   paper_command.cc
   paper_runner.cc

@@ -10,6 +10,7 @@
 
 #include "number_format.h"
 #include "output_file.h"
+#include "paper_ablations.h"
 #include "paper_claims.h"
 #include "paper_runner.h"
 #include "run_folder.h"
@@ -36,6 +37,7 @@ struct PaperResults {
   // The same scans with the other reading of θ̂̇ in v (derivation.md §7.5).
   std::string other_adaptation_term;
   Scan other_sappc, other_gppc;
+  AblationResults ablations;
 };
 
 // The reading the scenarios do not use: `table` unless they set it.
@@ -72,6 +74,7 @@ PaperResults RunAll(PaperRunner& runner) {
       for (const char* engine : {"mujoco", "ode", "ode-continuous"}) r.runs.push_back(runner.Run(e, c, engine, x0));
     }
   }
+  r.ablations = RunAblations(runner, r.runs, kE1Errors, r.scan_sappc);
   return r;
 }
 
@@ -151,6 +154,20 @@ std::string ScanLine(const char* name, const Scan& s) {
   return line + (s.monotone ? ")\n" : "; not monotone on the grid)\n");
 }
 
+// Each claim without the mechanism it credits, and the runs that tested it.
+std::string AblationMarkdown(const AblationResults& a) {
+  std::string md = "\n## What earns each claim: the same comparison without the mechanism it credits\n\n";
+  md += "| claim | removed | the claim without it | evidence |\n|---|---|---|---|\n";
+  for (const auto& x : a.ablations) {
+    md += "| " + x.claim + " | " + x.removed + " | " + x.verdict + " | " + x.evidence + " |\n";
+  }
+  md += "\nAblation runs (under `runs/<id>/`):\n\n";
+  md += "| exp. | controller | engine | x1(0) | status | max \\|e\\|/P | settling [s] | peak \\|u\\| | time saturated [s] | IAE | final δ |\n";
+  md += "|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& run : a.runs) md += RunRow(run);
+  return md;
+}
+
 std::string PaperMarkdown(const PaperResults& r, const std::string& cross_md, const std::vector<Claim>& claims, double wall) {
   std::string md = "# The paper's experiments, reproduced by `ppcbed paper`\n\n";
   md += "Every run's trace, summary and resolved scenario are under `runs/<id>/`. " + EnginesText(r.runs);
@@ -171,6 +188,7 @@ std::string PaperMarkdown(const PaperResults& r, const std::string& cross_md, co
         " sampled loop)\n\n" + cross_md;
   md += "\n## The paper's claims, as measured\n\n";
   for (const auto& c : claims) md += "- **" + c.claim + "** — " + (c.holds ? "holds" : "does not hold") + ": " + c.evidence + "\n";
+  md += AblationMarkdown(r.ablations);
   md += "\nWall time of the whole command: " + FormatFixed(wall, 2) + " s.\n";
   return md;
 }
@@ -195,6 +213,18 @@ Json PaperJson(const PaperResults& r, const Json& cross, const std::vector<Claim
   Json claim_list = Json::array();
   for (const auto& c : claims) claim_list.push_back({{"claim", c.claim}, {"holds", c.holds}, {"evidence", c.evidence}});
   paper["claims"] = claim_list;
+  Json ablation_list = Json::array();
+  for (const auto& a : r.ablations.ablations) {
+    ablation_list.push_back({{"claim", a.claim}, {"removed", a.removed}, {"claim_survives", a.claim_survives},
+                             {"verdict", a.verdict}, {"evidence", a.evidence}});
+  }
+  paper["ablations"] = ablation_list;
+  Json ablation_runs = Json::array();
+  for (const auto& run : r.ablations.runs) ablation_runs.push_back(RunJson(run));
+  paper["ablation_runs"] = ablation_runs;
+  const PlaneCount& plane = r.ablations.plane;
+  paper["e2_plane"] = {{"half_width", PlaneCount::kHalfWidth}, {"step", PlaneCount::kStep}, {"states", plane.states},
+                       {"sappc_ok", plane.proposed}, {"gppc_ok", plane.baseline}, {"both_ok", plane.both}};
   return paper;
 }
 
@@ -210,7 +240,8 @@ int RunExperiments(const PaperOptions& options) {
   Json cross;
   std::string cross_md;
   CompareEngines(out, &cross, &cross_md);
-  const std::vector<Claim> claims = EvaluateClaims(results.runs, kE1Errors, results.scan_sappc, results.scan_gppc);
+  std::vector<Claim> claims = EvaluateClaims(results.runs, kE1Errors, results.scan_sappc, results.scan_gppc);
+  claims.insert(claims.end(), results.ablations.claims.begin(), results.ablations.claims.end());
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const std::string md = PaperMarkdown(results, cross_md, claims, wall);
   WriteFileAtomically((out / "paper.json").string(), PaperJson(results, cross, claims, wall).dump(2) + "\n");

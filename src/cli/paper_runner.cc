@@ -50,13 +50,14 @@ std::string PaperRunner::ScenarioFile(const std::string& experiment, const std::
 }
 
 PaperRun PaperRunner::Run(const std::string& experiment, const std::string& controller, const std::string& engine,
-                          double x0) {
+                          double x0, const std::vector<std::string>& variant_sets, const std::string& variant) {
   std::vector<std::string> sets = EngineSets(engine);
   sets.push_back("initial.x1=" + FormatDouble(x0));
+  sets.insert(sets.end(), variant_sets.begin(), variant_sets.end());
   PreparedRun run = PrepareRun(ScenarioFile(experiment, controller), sets);
   const std::string x0_text = experiment == "e1" || experiment == "e2" ? FormatDouble(x0) : "";
-  PaperRun r{PaperRunId(experiment, controller, engine, x0_text), experiment, controller, engine, x0, {}, 0, {}};
-  const std::string dir = (fs::path(options_.out_dir) / "runs" / r.id).string();
+  PaperRun r{PaperRunId(experiment, controller, engine, x0_text, variant), experiment, controller, engine, x0, {}, 0, {}};
+  const std::string dir = RunFolder(r.id);
   PrepareOutputFolder(dir, true);
   if (options_.stop != nullptr && options_.stop->load()) throw PaperInterrupted{};
   r.metrics = ExecuteRun(run, dir, options_.stop).metrics;
@@ -64,6 +65,10 @@ PaperRun PaperRunner::Run(const std::string& experiment, const std::string& cont
   r.input_limit = run.plant->input_limit();
   r.resolved = YAML::Load(run.resolved_yaml);
   return r;
+}
+
+std::string PaperRunner::RunFolder(const std::string& id) const {
+  return (fs::path(options_.out_dir) / "runs" / id).string();
 }
 
 RunStatus PaperRunner::Survives(const std::string& controller, double x0, const std::vector<std::string>& sets) {
@@ -76,8 +81,9 @@ RunStatus PaperRunner::Survives(const std::string& controller, double x0, const 
 }
 
 std::string PaperRunId(const std::string& experiment, const std::string& controller, const std::string& engine,
-                       const std::string& x0_text) {
-  return experiment + "_" + controller + "_" + engine + (x0_text.empty() ? "" : "_x" + x0_text);
+                       const std::string& x0_text, const std::string& variant) {
+  return experiment + "_" + controller + "_" + engine + (x0_text.empty() ? "" : "_x" + x0_text) +
+         (variant.empty() ? "" : "_" + variant);
 }
 
 const PaperRun& FindPaperRun(const std::vector<PaperRun>& runs, const std::string& id) {

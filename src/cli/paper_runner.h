@@ -32,11 +32,16 @@ struct PaperInterrupted {};
 class PaperRunner {
  public:
   explicit PaperRunner(const PaperOptions& options) : options_(options) {}
-  // engine: mujoco, ode (the sampled loop) or ode-continuous (CVODE). Throws PaperInterrupted.
-  PaperRun Run(const std::string& experiment, const std::string& controller, const std::string& engine, double x0);
+  // engine: mujoco, ode (the sampled loop) or ode-continuous (CVODE). A `variant` (e.g. an
+  // ablation) adds the overrides `sets` and names the run <id>_<variant>. Throws PaperInterrupted.
+  PaperRun Run(const std::string& experiment, const std::string& controller, const std::string& engine, double x0,
+               const std::vector<std::string>& sets = {}, const std::string& variant = "");
   // Status of one E2 run from x1(0) = x0 with overrides `sets` (no files written). Throws
   // PaperInterrupted.
   RunStatus Survives(const std::string& controller, double x0, const std::vector<std::string>& sets = {});
+
+  // The folder a run with `id` is written to.
+  std::string RunFolder(const std::string& id) const;
 
  private:
   std::string ScenarioFile(const std::string& experiment, const std::string& controller) const;
@@ -45,7 +50,7 @@ class PaperRunner {
 
 // The run id: e3_sappc_mujoco, e1_gppc_ode_x0.5, …
 std::string PaperRunId(const std::string& experiment, const std::string& controller, const std::string& engine,
-                       const std::string& x0_text);
+                       const std::string& x0_text, const std::string& variant = "");
 const PaperRun& FindPaperRun(const std::vector<PaperRun>& runs, const std::string& id);
 
 // E2: x1(0) on a grid 1, 2, …, kScanMax m (x2(0) as the scenario says), then bisection in

@@ -68,7 +68,16 @@ TEST(PpcbedCliTest, PaperWritesTheComparisonAndEveryRun) {
   for (const auto& run : paper["runs"]) {
     EXPECT_TRUE(fs::exists(out / "runs" / run["id"].get<std::string>() / "summary.json")) << run["id"];
   }
-  EXPECT_EQ(paper["claims"].size(), 6u);
+  EXPECT_EQ(paper["claims"].size(), 8u);
+  ASSERT_EQ(paper["ablations"].size(), 4u);
+  // What the ablations find (PaperAblationTest pins each with direct runs).
+  EXPECT_TRUE(paper["ablations"][0]["claim_survives"]) << "E1's lower peak does not need the δ law";
+  EXPECT_FALSE(paper["ablations"][1]["claim_survives"]) << "a small fixed δ survives farther on E2";
+  EXPECT_FALSE(paper["ablations"][2]["claim_survives"]) << "E3: the δ law earns it";
+  EXPECT_FALSE(paper["ablations"][3]["claim_survives"]) << "E4: the δ law earns it";
+  EXPECT_EQ(paper["ablation_runs"].size(), 5u + 2u + 1u);
+  EXPECT_EQ(paper["e2_plane"]["states"], 289);
+  for (const auto& claim : paper["claims"]) EXPECT_TRUE(claim["holds"]) << claim["claim"];
   EXPECT_EQ(paper["cross_engine"].size(), 4u);
   EXPECT_TRUE(fs::exists(out / "paper.md"));
   EXPECT_EQ(Ppcbed("paper --out " + out.string()).code, 2) << "refuses to overwrite without --force";

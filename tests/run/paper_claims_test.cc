@@ -79,5 +79,42 @@ TEST(PaperClaimsTest, E2LimitsDependOnTheAdaptationTerm) {
   EXPECT_EQ(a.peak_abs_v, b.peak_abs_v);
 }
 
+// Ablations (`ppcbed paper`, "What earns each claim"): the comparison again without the
+// mechanism the claim credits. ϱ1 = 1e-6 keeps δ below 1e-5: the δ law is off.
+constexpr const char* kRho1Off = "controller.rho1=1e-6";
+
+// E1's lower input peak survives with the law off: it comes from δ(0) = 0 against the
+// baseline's δ = 0.01 from t = 0, not from the adaptation (e(0) = 10: 45.1 against 54.5 N).
+TEST(PaperAblationTest, E1LowerPeakDoesNotNeedTheDeltaLaw) {
+  for (double e0 : {0.5, 10.0}) {
+    const std::string x = "initial.x1=" + std::to_string(e0);
+    const RunMetrics off = RunExperiment("e1_sappc", {x, "ode.continuous=false", kRho1Off});
+    const RunMetrics fixed = RunExperiment("e1_gppc", {x, "ode.continuous=false"});
+    ASSERT_EQ(off.status, RunStatus::kOk);
+    EXPECT_LT(off.peak_abs_u, fixed.peak_abs_u) << e0;
+  }
+}
+
+// E2: a small enough fixed δ handles states the proposed controller loses (limit 8.25 m
+// against 5.43 m): the claim holds for the paper's δ = 0.05 only.
+TEST(PaperAblationTest, E2SmallFixedDeltaSurvivesFartherThanTheProposed) {
+  EXPECT_EQ(RunExperiment("e2_gppc", {"initial.x1=8", "controller.delta=1e-6"}).status, RunStatus::kOk);
+  EXPECT_NE(RunExperiment("e2_sappc", {"initial.x1=8"}).status, RunStatus::kOk);
+}
+
+// E3/E4: with the law off the proposed controller loses to the baseline — the δ law earns
+// these claims (E3 settling 3.0 s against 1.34 s; E4 IAE 0.033 against 0.0084 m·s).
+TEST(PaperAblationTest, E3AndE4AreEarnedByTheDeltaLaw) {
+  const RunMetrics e3_off = RunExperiment("e3_sappc", {kRho1Off});
+  const RunMetrics e3_fixed = RunExperiment("e3_gppc", {});
+  ASSERT_EQ(e3_off.status, RunStatus::kOk);
+  ASSERT_TRUE(e3_off.settling_time && e3_fixed.settling_time);
+  EXPECT_GT(*e3_off.settling_time, *e3_fixed.settling_time);
+  const RunMetrics e4_off = RunExperiment("e4_sappc", {kRho1Off});
+  const RunMetrics e4_fixed = RunExperiment("e4_gppc", {});
+  ASSERT_EQ(e4_off.status, RunStatus::kOk);
+  EXPECT_GT(e4_off.iae, e4_fixed.iae);
+}
+
 }  // namespace
 }  // namespace ppcbed

@@ -71,6 +71,21 @@ INSTANTIATE_TEST_SUITE_P(E3E4, PaperMsdTest,
                            return name;
                          });
 
+// Theorem 2 where it has something to prove: from x1(0) = 6 m law (16) lowers δ (|e| > p)
+// on 118 control updates; δ stays > 0 on every update after t = 0 and the run keeps its funnel.
+// On E3/E4 as given δ only grows, so PaperMsdTest alone would pass with δ never decreasing.
+TEST(PaperMsdTheorem2Test, DeltaStaysPositiveWhereTheLawLowersIt) {
+  const Outcome o = RunScenario("e3_sappc", {"initial.x1=6"});
+  ASSERT_EQ(o.metrics.status, RunStatus::kOk) << o.metrics.reason;
+  const std::vector<double> delta = o.trace.Values("delta");
+  int falls = 0;
+  for (size_t k = 1; k < delta.size(); ++k) {
+    ASSERT_GT(delta[k], 0.0) << "k = " << k;
+    falls += delta[k] < delta[k - 1];
+  }
+  EXPECT_GE(falls, 100);
+}
+
 // Measured, not assumed (docs/derivation.md, "Options"): with Table II's nonlinear damping
 // the gains grow like β⁴ and the sampled loop blows up, at 1 ms and at 0.1 ms control periods:
 // the command reaches 1e200 and more, then the funnel is left or v overflows.
@@ -84,6 +99,37 @@ TEST(PaperMsdVariantsTest, NonlinearDampingFailsAtPracticalControlRates) {
       EXPECT_LT(*o.metrics.failure_time, 1.0);
     }
   }
+}
+
+Outcome RunContinuous(const std::string& scenario, std::vector<std::string> sets) {
+  sets.insert(sets.end(), {"engine=ode", "ode.continuous=true", "ode.integrator=cvode"});
+  PreparedRun run = PrepareRun(SourcePath("scenarios/paper/" + scenario + ".yaml"), sets);
+  Outcome outcome;
+  outcome.metrics = SimulatePrepared(run, &outcome.trace);
+  return outcome;
+}
+
+// Not only a sampling problem (derivation.md §7.2): E3 sappc with the damping fails in
+// continuous time too, at 0.665 s, |e|/P up to 0.97 — the μ1·ξ term of ż1 (erratum 4, never
+// cancelled) outgrows c1·z1 as ξ grows: at the last update |μ1 ξ| is 6e6 against c1|z1| = 124.
+// E3 gppc with the damping, which the 1 ms loop loses at 0.11 s, keeps its funnel through
+// 0.5 s in continuous time: that failure is the sampling's.
+TEST(PaperMsdVariantsTest, NonlinearDampingFailsInContinuousTimeOnE3Sappc) {
+  const Outcome o = RunContinuous("e3_sappc", {"controller.nonlinear_damping=true"});
+  ASSERT_NE(o.metrics.status, RunStatus::kOk);
+  EXPECT_NEAR(*o.metrics.failure_time, 0.665, 0.01);
+  EXPECT_GT(o.metrics.max_e_over_P, 0.9);
+  const auto& last = o.trace.rows.back();
+  const double a = 1 - 0.01 * 0.01, c1 = 20;
+  const double zeta = last[o.trace.Column("zeta")], e = last[o.trace.Column("e")], psi = last[o.trace.Column("Psi")];
+  const double mu1 = (1 + zeta * zeta) / std::pow(1 - zeta * zeta, 2) / psi * a / std::pow(e * e + a, 1.5);
+  const double xi = last[o.trace.Column("xi")], z1 = last[o.trace.Column("z1")];
+  EXPECT_GT(std::abs(mu1 * xi), 100 * c1 * std::abs(z1));
+
+  const Outcome baseline = RunContinuous("e3_gppc", {"controller.nonlinear_damping=true", "duration=0.5"});
+  EXPECT_EQ(baseline.metrics.status, RunStatus::kOk) << baseline.metrics.reason;
+  const Outcome sampled = RunScenario("e3_gppc", {"controller.nonlinear_damping=true", "duration=0.5"});
+  EXPECT_NE(sampled.metrics.status, RunStatus::kOk);
 }
 
 // The literal reading of (5), Ψ = (1 − Ψ∞)exp(−δ(t)·t) + Ψ∞, makes Ψ̇ carry δ̇·t. On E3 it
