@@ -312,5 +312,139 @@ TEST(PpcBacksteppingTest, BaselineWithoutCompensatorHasNoXi) {
   EXPECT_EQ(ConstructorError(p), "lambda: must be a positive number in 1/s (got 0)");
 }
 
+// Table II (n = 2) with everything the MSD test above cannot reach: φ1 ≠ 0 (so ∂α1/∂θ̂ = −φ1
+// and the φ1 part of ω2 act), the compensator ξ with λξ in v, and the plant driven by
+// u = h(v) = ū tanh(v/ū). Plant ẋ1 = x2 + θ1 x1, ẋ2 = u + θ2 x2 (φ1 = (x1, 0), φ2 = (0, x2)).
+// With V = ½z1² + ½z2² + ½θ̃ᵀΓ⁻¹θ̃ and z2 = x2 − α1 − ξ, the design gives exactly
+//   V̇ = −c1z1² − c2z2² − κ[μ1²z1² + ((∂α1/∂x1)² + 1)z2²] + μ1z1ξ + θ̃ᵀ(τ2 − Γ⁻¹θ̂̇)
+//       + z2·∂α1/∂θ̂·(Γτ2 − θ̂̇)   (adaptation_term: table only),
+// where μ1z1ξ is the term the paper's proof of Theorem 3 leaves uncancelled (erratum 4) and the
+// θ̃ term vanishes while the projection is inactive. Each term is checked, not bounded: the damped
+// case is an identity too. ∂α1/∂x1 comes from a central difference of the alpha1 signal (the
+// test's own, independent of the controller's closed form).
+struct TableIICase {
+  bool damping;
+  AdaptationTerm term;
+  bool on_bound;  // θ̂ on ‖θ̂‖ = θM
+  DecayLaw decay;
+};
+
+class TableIIIdentityTest : public ::testing::TestWithParam<TableIICase> {};
+
+TEST_P(TableIIIdentityTest, VDotMatchesEveryTermOfTheDesign) {
+  const TableIICase tc = GetParam();
+  PpcParams p = MsdParams(tc.decay);
+  p.c = {5, 10};
+  p.gamma << 2, 0.5, 0.5, 1;
+  p.psi_inf = 0.05;
+  p.theta_max = 3;
+  p.phi1 << 1, 0, 0, 0;
+  p.phi2 << 0, 0, 0, 1;
+  p.saturation = true;
+  p.lambda = 5;
+  p.rho1 = 2;
+  p.rho2 = 10;
+  p.delta = 0.8;
+  p.nonlinear_damping = tc.damping;
+  p.adaptation_term = tc.term;
+  const PpcBackstepping controller(p, 2);
+  const Eigen::Vector2d theta(0.5, -1);
+  const double u_max = 20, a = 1 - p.psi_inf * p.psi_inf, kappa = tc.damping ? 1 : 0;
+  SignalSpec ref_spec;
+  ref_spec.type = "sinusoid";
+  ref_spec.a = -0.4;
+  ref_spec.omega = 2 * M_PI;
+  ref_spec.b = -0.2;
+  const Signal reference(ref_spec);
+  const auto names = controller.signals().names();
+  const auto signal = [&](const ControlOutput& o, const std::string& n) {
+    return o.signals[std::find(names.begin(), names.end(), n) - names.begin()];
+  };
+  const int xi_i = StateIndex(controller, "xi");
+  const Eigen::Matrix2d gamma_inv = p.gamma.inverse();
+  auto evaluate = [&](double t, const Eigen::Vector2d& x, const Eigen::VectorXd& s) {
+    ControlContext c;
+    c.t = t;
+    c.x = x;
+    c.reference = reference.Sample(t);
+    c.input_limit = u_max;
+    ControlOutput o = SizedOutput(controller);
+    controller.Evaluate(c, s, &o);
+    return o;
+  };
+  auto lyapunov = [&](const ControlOutput& o, const Eigen::VectorXd& s) {
+    const Eigen::Vector2d tilde = theta - s.head(2);
+    const double z1 = signal(o, "z1"), z2 = signal(o, "z2");
+    return 0.5 * z1 * z1 + 0.5 * z2 * z2 + 0.5 * tilde.dot(gamma_inv * tilde);
+  };
+
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  int checked = 0;
+  const bool adaptive = tc.decay == DecayLaw::kAdaptive;
+  for (int attempt = 0; attempt < 20000 && checked < 40; ++attempt) {
+    const double t = 0.05 + 1.5 * (u(rng) + 1);
+    Eigen::VectorXd s = Eigen::VectorXd::Zero(controller.states().size());
+    const Eigen::Vector2d direction = Eigen::Vector2d(u(rng), u(rng)).normalized();
+    s.head(2) = p.theta_max * (tc.on_bound ? 1.0 : 0.6 * (u(rng) + 1) / 2) * direction;
+    if (adaptive) {
+      s[StateIndex(controller, "delta")] = 1.0 + 2 * (u(rng) + 1);
+      s[StateIndex(controller, "mu0")] = 30 + 20 * u(rng);
+      s[StateIndex(controller, "Psi")] = 0.1 + 0.4 * (u(rng) + 1);
+    }
+    s[xi_i] = 3 * u(rng);
+    const double yd = reference.Value(t);
+    const double P = evaluate(t, Eigen::Vector2d(yd, 0), s).signals[0];
+    const Eigen::Vector2d x(yd + 0.8 * P * u(rng), 2 * u(rng));
+    const ControlOutput o = evaluate(t, x, s);
+    if (o.funnel_violated || std::abs(signal(o, "zeta")) > 0.9) continue;
+    if (adaptive) {  // clear of the δ law's switches, where the flow is not differentiable
+      const double pif = signal(o, "p"), ratio = std::abs(x[0] - yd) / pif;
+      if (ratio > 0.9 || pif < 2 * p.psi_inf) continue;
+    }
+    const double z1 = signal(o, "z1"), z2 = signal(o, "z2"), zeta = signal(o, "zeta"), e = x[0] - yd;
+    const double mu1 = (1 + zeta * zeta) / std::pow(1 - zeta * zeta, 2) / signal(o, "Psi") * a / std::pow(e * e + a, 1.5);
+    const double dx = 1e-6;
+    const double d_x1 = (signal(evaluate(t, x + Eigen::Vector2d(dx, 0), s), "alpha1") -
+                         signal(evaluate(t, x - Eigen::Vector2d(dx, 0), s), "alpha1")) / (2 * dx);
+    const Eigen::Vector2d phi1(x[0], 0), phi2(0, x[1]);
+    const Eigen::Vector2d tau = mu1 * phi1 * z1 + (phi2 - d_x1 * phi1) * z2;
+    const Eigen::Vector2d gamma_tau = p.gamma * tau;
+    const Eigen::Vector2d theta_dot = o.state_dot.head(2);
+    const bool projecting = (theta_dot - gamma_tau).norm() > 1e-9 * gamma_tau.norm();
+    if (projecting != tc.on_bound) continue;  // on the bound, Γτ must point out
+    const double xi = s[xi_i];
+
+    const double v = o.v;
+    const Eigen::Vector2d x_dot(x[1] + theta[0] * x[0], u_max * std::tanh(v / u_max) + theta[1] * x[1]);
+    const double h = 1e-7;
+    const double v_dot = (lyapunov(evaluate(t + h, x + h * x_dot, s + h * o.state_dot), s + h * o.state_dot) -
+                          lyapunov(evaluate(t - h, x - h * x_dot, s - h * o.state_dot), s - h * o.state_dot)) / (2 * h);
+    const Eigen::Vector2d tilde = theta - s.head(2);
+    double expected = -p.c[0] * z1 * z1 - p.c[1] * z2 * z2 -
+                      kappa * (mu1 * mu1 * z1 * z1 + (d_x1 * d_x1 + 1) * z2 * z2) + mu1 * z1 * xi +
+                      tilde.dot(tau - gamma_inv * theta_dot);
+    if (tc.term == AdaptationTerm::kTable) expected += z2 * (-phi1).dot(gamma_tau - theta_dot);
+    const double scale = std::abs(v) * std::abs(z2) + std::abs(expected) + kappa * mu1 * mu1 * z1 * z1 + 1.0;
+    EXPECT_NEAR(v_dot, expected, 1e-5 * scale) << "t=" << t << " x=" << x.transpose() << " s=" << s.transpose();
+    ++checked;
+  }
+  EXPECT_EQ(checked, 40);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    TableII, TableIIIdentityTest,
+    ::testing::Values(TableIICase{false, AdaptationTerm::kProjected, false, DecayLaw::kAdaptive},
+                      TableIICase{true, AdaptationTerm::kProjected, false, DecayLaw::kAdaptive},
+                      TableIICase{false, AdaptationTerm::kProjected, true, DecayLaw::kAdaptive},
+                      TableIICase{false, AdaptationTerm::kTable, true, DecayLaw::kAdaptive},
+                      TableIICase{true, AdaptationTerm::kTable, true, DecayLaw::kFixed},
+                      TableIICase{false, AdaptationTerm::kProjected, false, DecayLaw::kFixed}),
+    [](const auto& info) {
+      const TableIICase& c = info.param;
+      return std::string(c.decay == DecayLaw::kFixed ? "Gppc" : "Sappc") + (c.damping ? "Damped" : "") +
+             (c.term == AdaptationTerm::kTable ? "TableTerm" : "Projected") + (c.on_bound ? "OnTheBound" : "Inside");
+    });
+
 }  // namespace
 }  // namespace ppcbed::ppc
