@@ -69,7 +69,8 @@ const std::vector<ControllerEntry>& ControllerRegistry() {
   static const std::vector<ControllerEntry> registry = {
       {"pid", "saturated PID tracking y_d with conditional-integration anti-windup (kp, kd, ki)", MakePid},
       {"sappc", "self-adjusting prescribed performance control, decay rate by law (16)/(11) (the paper's)", MakeSappc},
-      {"gppc", "global prescribed performance control with a constant decay rate delta ([zhao2021] baseline)", MakeGppc},
+      {"gppc", "global prescribed performance control with a constant decay rate delta ([zhao2021] baseline; "
+       "carries this paper's compensator xi under saturation unless compensator: false)", MakeGppc},
   };
   return registry;
 }
