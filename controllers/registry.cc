@@ -63,14 +63,27 @@ std::unique_ptr<Controller> MakeGppc(YamlSection& p, int order) {
   return std::make_unique<ppc::PpcBackstepping>(params, order);
 }
 
+// The keys of ReadPpcCommon, then the controller's own.
+std::vector<std::string> PpcKeys(std::vector<std::string> own) {
+  std::vector<std::string> keys = {"name",       "c",          "phi1",       "phi2",
+                                   "gamma",      "psi_inf",    "theta_max",  "theta_hat0",
+                                   "saturation", "compensator", "lambda",    "nonlinear_damping",
+                                   "psi_form",   "adaptation_term"};
+  keys.insert(keys.end(), own.begin(), own.end());
+  return keys;
+}
+
 }  // namespace
 
 const std::vector<ControllerEntry>& ControllerRegistry() {
   static const std::vector<ControllerEntry> registry = {
-      {"pid", "saturated PID tracking y_d with conditional-integration anti-windup (kp, kd, ki)", MakePid},
-      {"sappc", "self-adjusting prescribed performance control, decay rate by law (16)/(11) (the paper's)", MakeSappc},
+      {"pid", "saturated PID tracking y_d with conditional-integration anti-windup (kp, kd, ki)", {"name", "kp", "kd", "ki"},
+       MakePid},
+      {"sappc", "self-adjusting prescribed performance control, decay rate by law (16)/(11) (the paper's)",
+       PpcKeys({"rho1", "rho2", "eps0", "delta_ddot", "delta_update"}), MakeSappc},
       {"gppc", "global prescribed performance control with a constant decay rate delta ([zhao2021] baseline; "
-       "carries this paper's compensator xi under saturation unless compensator: false)", MakeGppc},
+       "carries this paper's compensator xi under saturation unless compensator: false)",
+       PpcKeys({"delta"}), MakeGppc},
   };
   return registry;
 }
@@ -86,10 +99,10 @@ std::unique_ptr<Controller> MakeController(YamlSection& section, int plant_order
       section.RejectUnknownKeys();
       return controller;
     } catch (const ParameterError& error) {
-      section.RejectUnknownKeys();  // a misspelt key explains a bad value better
+      section.RejectKeysOtherThan(entry.keys);  // a misspelt key explains a bad value better
       section.Rethrow(error);
     } catch (const ConfigError&) {
-      section.RejectUnknownKeys();  // e.g. "kp is missing" because "kpp" was written
+      section.RejectKeysOtherThan(entry.keys);  // e.g. "kp is missing" because "kpp" was written
       throw;
     }
   }

@@ -15,6 +15,9 @@ namespace ppcbed {
 struct ControllerEntry {
   std::string name;
   std::string summary;  // one line for `ppcbed list`
+  // Every key the entry's parameters may use (with "name"): a misspelt key is reported as
+  // unknown, while a bad value of a real key is reported at that key, not at the keys after it.
+  std::vector<std::string> keys;
   // Reads the entry's parameters from the `controller:` section and builds the controller.
   std::function<std::unique_ptr<Controller>(YamlSection& params, int plant_order)> make;
 };

@@ -6,6 +6,7 @@
 
 #include "closed_loop_recorder.h"
 #include "continuous_integrators.h"
+#include "number_format.h"
 
 namespace ppcbed {
 
@@ -19,8 +20,13 @@ long UpdateCount(const SimulationOptions& options, int order) {
   if (!(options.control_period > 0) || !(options.duration > 0)) {
     throw std::invalid_argument("duration and control period must be positive");
   }
-  // Whole control periods that fit in the duration (a tolerance for decimal periods like 0.001).
-  return static_cast<long>(std::floor(options.duration / options.control_period + 1e-9));
+  // Whole control periods that fit in the duration (a tolerance for decimal periods like 0.001),
+  // checked before the conversion: a double beyond long's range has no defined cast.
+  const double updates = std::floor(options.duration / options.control_period + 1e-9);
+  if (!(updates < 0x1p62)) {
+    throw std::invalid_argument("duration / control period = " + FormatDouble(updates) + " control updates is too many");
+  }
+  return static_cast<long>(updates);
 }
 
 // One control period of the controller state (controller.h: state_rate).

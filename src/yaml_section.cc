@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <map>
 
 namespace ppcbed {
 
@@ -72,6 +73,23 @@ YamlSection::YamlSection(YAML::Node node, std::shared_ptr<const YamlOrigin> orig
   if (node_.IsDefined() && !node_.IsNull() && !node_.IsMap()) {
     throw ConfigError(origin_->Where(path_, node_.Mark()) + ": " + (path_.empty() ? "document" : path_) +
                       " must be a mapping of keys, got " + TypeName(node_));
+  }
+  RejectDuplicateKeys();
+}
+
+// yaml-cpp keeps both entries of a repeated key and looks up the first: refuse the file.
+void YamlSection::RejectDuplicateKeys() const {
+  if (!node_.IsMap()) return;
+  std::map<std::string, int> first_line;
+  for (const auto& entry : node_) {
+    const std::string key = entry.first.Scalar();
+    const int line = entry.first.Mark().line + 1;
+    const auto [it, fresh] = first_line.emplace(key, line);
+    if (!fresh) {
+      throw ConfigError(origin_->Where(FullKey(key), entry.first.Mark()) + ": " + FullKey(key) +
+                        ": given twice in one mapping (first at line " + std::to_string(it->second) +
+                        "); remove one");
+    }
   }
 }
 
@@ -310,12 +328,15 @@ YamlSection YamlSection::Section(const std::string& key, bool required) {
   return child;
 }
 
-void YamlSection::RejectUnknownKeys() const {
+void YamlSection::RejectUnknownKeys() const { RejectKeysOtherThan({known_.begin(), known_.end()}); }
+
+void YamlSection::RejectKeysOtherThan(const std::vector<std::string>& allowed) const {
   if (!node_.IsMap()) return;
-  const std::vector<std::string> known(known_.begin(), known_.end());
+  const std::set<std::string> known_set(allowed.begin(), allowed.end());
+  const std::vector<std::string> known(known_set.begin(), known_set.end());
   for (const auto& entry : node_) {
     const std::string key = entry.first.Scalar();
-    if (known_.count(key) > 0) continue;
+    if (known_set.count(key) > 0) continue;
     const std::string near = NearestWord(key, known);
     const std::string where = origin_->Where(FullKey(key), entry.first.Mark());
     std::string message = where + ": " + FullKey(key) + ": unknown key";

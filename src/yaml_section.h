@@ -48,6 +48,8 @@ class YamlSection {
 
   // Throws ConfigError for the first key of this mapping nothing has read.
   void RejectUnknownKeys() const;
+  // Throws ConfigError for the first key of this mapping that is not in `allowed`.
+  void RejectKeysOtherThan(const std::vector<std::string>& allowed) const;
   // Throws ConfigError "<where>: <path>.<key>: <problem>".
   [[noreturn]] void Fail(const std::string& key, const std::string& problem) const;
   // Rethrows a ParameterError raised by Validate()/constructors, located in this section.
@@ -60,6 +62,7 @@ class YamlSection {
   std::string FullKey(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
 
  private:
+  void RejectDuplicateKeys() const;
   std::optional<YAML::Node> Get(const std::string& key);
   std::string Where(const std::string& key) const;
 

@@ -43,6 +43,7 @@ ppcbed_test(render_tests
   render/video_recorder_test.cc
 )
 ppcbed_test(cli_tests
+  cli/bad_input_corpus_test.cc
   cli/ppcbed_cli_test.cc
   cli/run_failures_test.cc
   cli/sweep_test.cc

@@ -52,7 +52,10 @@ PpcBackstepping::PpcBackstepping(const PpcParams& params, int plant_order) : par
     throw ParameterError("gamma", "must be " + std::to_string(r_) + "x" + std::to_string(r_) + " (got " +
                                       std::to_string(p.gamma.rows()) + "x" + std::to_string(p.gamma.cols()) + ")");
   }
-  if (!p.gamma.isApprox(p.gamma.transpose(), 0.0)) throw ParameterError("gamma", "must be symmetric");
+  for (Eigen::Index i = 0; i < p.gamma.size(); ++i) {
+    if (!std::isfinite(p.gamma.data()[i])) throw ParameterError("gamma", "entries must be finite (got " + Quote(p.gamma.data()[i]) + ")");
+  }
+  if (p.gamma != p.gamma.transpose()) throw ParameterError("gamma", "must be symmetric");  // exact, no norm to overflow
   if (Eigen::LLT<Eigen::MatrixXd>(p.gamma).info() != Eigen::Success) {
     const double smallest = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(p.gamma).eigenvalues().minCoeff();
     throw ParameterError("gamma", "must be positive definite (smallest eigenvalue " + Quote(smallest) + ")");

@@ -14,6 +14,7 @@
 
 #include "config_error.h"
 #include "mujoco_error.h"
+#include "number_format.h"
 #include "ordered_row_writer.h"
 #include "output_file.h"
 #include "prepared_run.h"
@@ -61,10 +62,38 @@ struct SweepPlan {
   Shard shard;
 };
 
+// Axes in order; a key given twice would make two columns and silently ignore the first axis.
 std::vector<GridAxis> ParseAxes(const std::vector<std::string>& grids) {
   std::vector<GridAxis> axes;
-  for (const auto& g : grids) axes.push_back(ParseGridAxis(g));
+  for (const auto& g : grids) {
+    axes.push_back(ParseGridAxis(g));
+    for (size_t a = 0; a + 1 < axes.size(); ++a) {
+      if (axes[a].key == axes.back().key) {
+        throw ConfigError("--grid " + g + ": the key " + axes.back().key +
+                          " has an axis already; give all its values in one --grid");
+      }
+    }
+  }
   return axes;
+}
+
+// Work stated up front: runs per shard (each keeps a row and sweep.json an entry) and threads.
+constexpr double kMaxRunsPerShard = 1e6;
+constexpr int kMaxThreadsPerCore = 8;
+
+void RequireBoundedSweep(const SweepOptions& o, const SweepPlan& plan) {
+  const double runs = static_cast<double>(plan.grid.size()) / plan.shard.count;
+  if (runs > kMaxRunsPerShard) {
+    throw ConfigError("--grid: " + FormatSignificant(runs, 3) + " runs in this shard (grid points × controllers" +
+                      (plan.shard.count > 1 ? " / shards" : "") + "), more than the limit of " +
+                      FormatDouble(kMaxRunsPerShard) + "; split the sweep with --shard i/N or coarsen an axis");
+  }
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (o.threads > kMaxThreadsPerCore * cores) {
+    throw ConfigError("--threads " + std::to_string(o.threads) + ": more than " + std::to_string(kMaxThreadsPerCore) +
+                      " per core on this machine (" + std::to_string(cores) + " cores); runs are CPU-bound, "
+                      "so more threads only add memory");
+  }
 }
 
 // The first point of each controller must prepare: a bad base scenario or grid key fails here,
@@ -175,7 +204,8 @@ PoolResult RunPool(const SweepPlan& plan, const std::vector<long>& todo, ModelCa
     ++workers_done;
     progress_changed.notify_one();
   };
-  int threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  int threads = o.threads > 0 ? o.threads : cores;
   result.threads = static_cast<int>(std::min<size_t>(static_cast<size_t>(threads), std::max<size_t>(1, todo.size())));
   std::vector<std::thread> pool;
   for (int t = 0; t < result.threads; ++t) pool.emplace_back(worker);
@@ -234,6 +264,7 @@ void PrintReport(const SweepOutcome& r, const fs::path& out) {
 int RunSweep(const SweepOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   SweepPlan plan(options, ParseAxes(options.grids));
+  RequireBoundedSweep(options, plan);
   ModelCache cache;
   CheckFirstPoints(&plan, &cache);
 

@@ -61,8 +61,8 @@ Shard ParseShard(const std::string& spec) {
   const size_t slash = spec.find('/');
   double i = 0, n = 0;
   if (slash == std::string::npos || !ToNumber(spec.substr(0, slash), &i) || !ToNumber(spec.substr(slash + 1), &n) ||
-      i != std::floor(i) || n != std::floor(n) || n < 1 || i < 1 || i > n) {
-    throw ConfigError("--shard " + spec + ": expected i/N with 1 <= i <= N, e.g. --shard 3/16");
+      i != std::floor(i) || n != std::floor(n) || n < 1 || i < 1 || i > n || n > 1e6) {
+    throw ConfigError("--shard " + spec + ": expected i/N with 1 <= i <= N <= 1000000, e.g. --shard 3/16");
   }
   return Shard{static_cast<int>(i), static_cast<int>(n)};
 }

@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -27,6 +28,34 @@ struct MergedShards {
   std::set<long> seen;
 };
 
+// One row read back against the grid it claims to belong to: index in range, the controller,
+// axis values and status words the sweep can write. Names the file and line.
+void CheckShardRow(const CsvTable& csv, size_t r, long index, const Json& grid) {
+  const auto fail = [&](const std::string& problem) { throw InputError(csv.Where(r) + ": " + problem); };
+  const long size = grid.at("size").get<long>();
+  if (index >= size) fail("index " + std::to_string(index) + " is outside the grid (" + std::to_string(size) + " points)");
+  const std::vector<std::string>& row = csv.rows[r];
+  const auto in = [](const Json& list, const std::string& value) {  // strings, or objects with a name
+    for (const auto& v : list) {
+      const Json& word = v.is_object() ? v.at("name") : v;
+      if (word.is_string() && word.get<std::string>() == value) return true;
+    }
+    return false;
+  };
+  if (!in(grid.at("controllers"), row.at(1))) fail("controller '" + row.at(1) + "' is not one of the sweep's");
+  const Json& axes = grid.at("axes");
+  for (size_t a = 0; a < axes.size(); ++a) {
+    if (!in(axes[a].at("values"), row.at(2 + a))) {
+      fail(axes[a].at("key").get<std::string>() + " = '" + row.at(2 + a) + "' is not a value of the grid");
+    }
+  }
+  const std::string& status = row.at(2 + axes.size());
+  const auto& statuses = SweepStatuses();
+  if (std::find(statuses.begin(), statuses.end(), status) == statuses.end()) {
+    fail("status '" + status + "' is not a status a sweep writes");
+  }
+}
+
 void AddShard(const std::string& dir, MergedShards* merged) {
   const Json manifest = ReadJsonFile((fs::path(dir) / "sweep.json").string());
   if (manifest["status"] != "complete") throw InputError("'" + dir + "' holds an interrupted shard: finish it with --resume");
@@ -40,6 +69,7 @@ void AddShard(const std::string& dir, MergedShards* merged) {
   if (csv.header != merged->csv.header) throw InputError("'" + csv.path + "' has other columns than the first shard");
   for (size_t r = 0; r < csv.rows.size(); ++r) {
     const long index = SweepRowIndex(csv, r);
+    CheckShardRow(csv, r, index, merged->grid);
     if (!merged->seen.insert(index).second) {
       throw InputError("index " + std::to_string(index) + " appears twice (again in '" + dir + "')");
     }
@@ -61,7 +91,13 @@ void CheckComplete(const MergedShards& merged) {
 
 int MergeSweeps(const std::vector<std::string>& shard_dirs, const std::string& out_dir, bool force) {
   MergedShards merged;
-  for (const auto& dir : shard_dirs) AddShard(dir, &merged);
+  for (const auto& dir : shard_dirs) {
+    try {
+      AddShard(dir, &merged);
+    } catch (const Json::exception& error) {  // a sweep.json of the wrong shape
+      throw InputError((fs::path(dir) / "sweep.json").string() + ": not a sweep manifest (" + error.what() + ")");
+    }
+  }
   CheckComplete(merged);
   ClaimOutputFolder(out_dir, {"sweep.csv"}, force, "a sweep");
   const fs::path out(out_dir);

@@ -7,6 +7,7 @@
 
 #include "config_error.h"
 #include "progress_bar.h"
+#include "scenario_checks.h"
 
 namespace ppcbed {
 
@@ -28,7 +29,11 @@ std::vector<std::string> VideoOverrides(const VideoFlags& flags) {
     sets.push_back("video.width=" + match[1].str());
     sets.push_back("video.height=" + match[2].str());
   }
-  if (flags.fps != 0) sets.push_back("video.fps=" + FormatDouble(flags.fps));
+  if (flags.fps) {  // checked here, so the error names the flag, not video.fps
+    const std::string problem = check::FrameRate(*flags.fps);
+    if (!problem.empty()) throw ConfigError("--fps " + FormatDouble(*flags.fps) + ": " + problem);
+    sets.push_back("video.fps=" + FormatDouble(*flags.fps));
+  }
   return sets;
 }
 

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,7 +15,7 @@ namespace ppcbed {
 struct VideoFlags {
   bool video = false;
   std::string size;  // --video-size WxH ("" keeps the scenario's video.width/height)
-  double fps = 0;    // --fps (0 keeps the scenario's video.fps)
+  std::optional<double> fps;  // --fps (absent keeps the scenario's video.fps)
 };
 
 // Adds the three flags to `command`; `help` describes --video.

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "closed_loop_recorder.h"
 #include "config_error.h"
 #include "ode_plant.h"
 #include "mujoco_error.h"
@@ -14,6 +15,11 @@ namespace {
 int StepsPerControl(double control_period, double timestep, YamlSection& root) {
   const double ratio = control_period / timestep;
   const double steps = std::round(ratio);
+  if (!(steps <= 1e9)) {  // before the cast to int, which is undefined beyond its range
+    const char* key = root.Section("physics").Has("timestep") ? "physics.timestep" : "control_period";
+    root.Fail(key, "gives " + FormatDouble(ratio) + " physics steps of " + FormatDouble(timestep) +
+                       " s per control update of " + FormatDouble(control_period) + " s; at most 1e9");
+  }
   if (steps < 1 || std::abs(ratio - steps) > 1e-9 * steps) {
     root.Fail("control_period", "must be a whole multiple of the physics timestep " + FormatDouble(timestep) +
                                     " s (got " + FormatDouble(control_period) + " s, ratio " + FormatDouble(ratio) + ")");
@@ -84,6 +90,18 @@ void RequireInputLimitIfModelled(const Controller& controller, const Plant& plan
                                      " is .inf); give a finite " + limit_key + " or set controller." + key + ": false");
 }
 
+// A run's length in control updates, stated up front: a duration of 1e19 s must not turn into a
+// wrapped count, nor 3e9 s into an hour of writing a trace nobody asked for.
+void RequireBoundedWork(const Scenario& s, double control_period, int columns, YamlSection& root) {
+  const double updates = std::floor(s.duration / control_period + 1e-9);
+  if (updates <= s.max_control_updates) return;
+  const double trace_mb = updates * columns * 20.0 / 1e6;  // ~20 characters per field
+  root.Fail("duration", FormatDouble(s.duration) + " s at a control period of " + FormatDouble(control_period) +
+                            " s is " + FormatSignificant(updates, 3) + " control updates (a trace of about " +
+                            FormatSignificant(trace_mb, 3) + " MB), more than outputs.max_control_updates = " +
+                            FormatDouble(s.max_control_updates) + "; raise outputs.max_control_updates to run it on purpose");
+}
+
 }  // namespace
 
 std::unique_ptr<Controller> MakeScenarioController(YamlSection& root, int plant_order) {
@@ -106,6 +124,7 @@ PreparedRun PrepareRun(const std::string& scenario_file, const std::vector<std::
   run.controller = MakeScenarioController(root, run.plant->order());
   run.controller_name = run.controller->name();
   RequireInputLimitIfModelled(*run.controller, *run.plant, s, root);
+  RequireBoundedWork(s, control_period, TraceLayout(run.plant->order(), *run.controller).size(), root);
 
   run.options.duration = s.duration;
   run.options.control_period = control_period;

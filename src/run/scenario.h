@@ -37,7 +37,7 @@ struct OdeScenario {
 struct VideoScenario {
   int width = 1280;     // video.width [px]: even, 64..7680 (H.264 with 4:2:0 chroma needs even sizes)
   int height = 720;     // video.height [px]: even, 64..4320
-  double fps = 30.0;    // video.fps: frames per simulated second, (0, 240]; frame i shows t = i/fps
+  double fps = 30.0;    // video.fps: frames per simulated second, [1, 240]; frame i shows t = i/fps
   std::string camera;   // video.camera: a camera of the model; "" frames the model's <statistic> extent
   bool shadows = false; // video.shadows: shadow mapping (the model's <quality shadowsize>); about 2× the scene's cost
 
@@ -62,6 +62,7 @@ struct Scenario {
   SignalSpec disturbance;             // disturbance: d(t) [N]
   double settling_band = 0.01;        // outputs.settling_band [m]
   double divergence_limit = 1e6;      // outputs.divergence_limit: |x_i| beyond it = diverged
+  double max_control_updates = 1e6;   // outputs.max_control_updates: refuse longer runs (trace size)
   VideoScenario video;                // video: used by --video
 
   // Throws ParameterError with the dotted key of the first bad value.

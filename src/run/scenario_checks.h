@@ -33,8 +33,9 @@ std::string EvenPixels(int x) {
          "); H.264 with 4:2:0 chroma needs even sizes";
 }
 
+// At least one frame per simulated second: below it the encoder's time base breaks down.
 inline std::string FrameRate(double fps) {
-  return fps > 0 && fps <= 240 ? "" : "must be in (0, 240] frames per second (got " + FormatDouble(fps) + ")";
+  return fps >= 1 && fps <= 240 ? "" : "must be in [1, 240] frames per second (got " + FormatDouble(fps) + ")";
 }
 
 // Φ_i of an ODE plant: one row per parameter, one column per state.

@@ -94,6 +94,7 @@ void VisitScenarioFields(V& v, S& s) {
   v.Section("outputs", true, [&](V& outputs) {
     outputs.Number("settling_band", &s.settling_band, check::Positive);
     outputs.Number("divergence_limit", &s.divergence_limit, check::Positive);
+    outputs.Number("max_control_updates", &s.max_control_updates, check::Positive);
   });
   v.Section("video", true, [&](V& video) { VisitVideoFields(video, s.video); });
   // Checks across fields.

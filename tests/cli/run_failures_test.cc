@@ -82,7 +82,8 @@ TEST(RunFailuresTest, SigintEndsTheRunAsInterruptedWithItsFilesWritten) {
   const fs::path out = Out("sigint");
   // Interrupt once the run has started writing its trace.
   const int code = ppcbed::testing::InterruptPpcbed(
-      {"run", SourcePath("scenarios/paper/e3_sappc.yaml"), "--out", out.string(), "--set", "duration=100000"}, [&] {
+      {"run", SourcePath("scenarios/paper/e3_sappc.yaml"), "--out", out.string(), "--set", "duration=100000",
+       "--set", "outputs.max_control_updates=1e9"}, [&] {
         if (!fs::exists(out / "trace.csv.partial")) return false;
         std::this_thread::sleep_for(std::chrono::milliseconds(200));
         return true;

@@ -51,7 +51,7 @@ std::vector<BadValue> MujocoCases() {
       {"reference.value=.inf", [](Scenario* s) { s->reference.value = INFINITY; }, "reference.value", "must be finite (got inf)"},
       {"video.width=65", [](Scenario* s) { s->video.width = 65; }, "video.width", "must be an even number of pixels from 64 to 7680 (got 65); H.264 with 4:2:0 chroma needs even sizes"},
       {"video.height=8000", [](Scenario* s) { s->video.height = 8000; }, "video.height", "must be an even number of pixels from 64 to 4320 (got 8000); H.264 with 4:2:0 chroma needs even sizes"},
-      {"video.fps=0", [](Scenario* s) { s->video.fps = 0; }, "video.fps", "must be in (0, 240] frames per second (got 0)"},
+      {"video.fps=0", [](Scenario* s) { s->video.fps = 0; }, "video.fps", "must be in [1, 240] frames per second (got 0)"},
       {"engine=sim", [](Scenario* s) { s->engine = "sim"; }, "engine", "'sim' is not one of mujoco, ode"},
   };
 }
