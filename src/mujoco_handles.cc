@@ -2,6 +2,7 @@
 
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <mutex>
 
 #include "mujoco_error.h"
@@ -21,6 +22,9 @@ ModelPtr LoadModelFromFile(const std::string& path) {
   InstallMujocoHandlers();
   if (!std::filesystem::exists(path)) {
     throw MujocoError("model file '" + path + "' does not exist");
+  }
+  if (!std::filesystem::is_regular_file(path) || !std::ifstream(path).good()) {
+    throw MujocoError("model file '" + path + "' is not a readable file (check its permissions)");
   }
   char error[1000] = "";
   mjModel* model = nullptr;

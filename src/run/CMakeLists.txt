@@ -2,6 +2,7 @@
 # the shared model cache, and a run's folder (resolved scenario, trace, summary). The one entry
 # point the command line, the benchmarks and the fuzz target use.
 add_library(ppcbed_run
+  folder_lock.cc
   model_cache.cc
   prepared_run.cc
   run_folder.cc

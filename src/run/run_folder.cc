@@ -3,6 +3,7 @@
 #include <chrono>
 #include <filesystem>
 
+#include "folder_lock.h"
 #include "input_error.h"
 #include "io_error.h"
 #include "output_file.h"
@@ -24,6 +25,7 @@ void ClaimOutputFolder(const std::string& dir, const std::vector<std::string>& m
   std::error_code error;
   fs::create_directories(dir, error);
   if (error) throw IoError("cannot create output folder '" + dir + "': " + error.message());
+  HoldFolderLock(dir);  // before looking at its files: no other process may be writing them
   for (const auto& name : marks) {
     const fs::path file = fs::path(dir) / name;
     if (!fs::exists(file)) continue;

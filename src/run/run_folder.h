@@ -20,9 +20,10 @@ struct RunReport {
   std::string out_dir;
 };
 
-// Creates `dir`; when it holds any of `marks`, refuses it (InputError: "output folder 'dir'
-// already holds <what> (<file>); <hint>") unless `force`, which removes them. Throws IoError
-// when the folder cannot be created.
+// Creates `dir` and takes its lock for this process (folder_lock.h: InputError while another
+// process writes it); when it holds any of `marks`, refuses it (InputError: "output folder
+// 'dir' already holds <what> (<file>); <hint>") unless `force`, which removes them. Throws
+// IoError when the folder cannot be created.
 void ClaimOutputFolder(const std::string& dir, const std::vector<std::string>& marks, bool force,
                        const std::string& what,
                        const std::string& hint = "choose another --out or pass --force to replace it");

@@ -78,6 +78,30 @@ TEST(RunFailuresTest, StateBeyondTheDivergenceLimitExitsWith4) {
   EXPECT_EQ(s["failure"]["time"], 0.0);
 }
 
+// Two writers into one folder would interleave their files: while a run writes, a second
+// `run --force` into the same --out is refused, naming the lock, and the first run's files stay
+// its own.
+TEST(RunFailuresTest, AFolderBeingWrittenIsRefusedToASecondRun) {
+  const fs::path out = Out("locked");
+  ppcbed::testing::CommandResult second{0, ""};
+  const int code = ppcbed::testing::InterruptPpcbed(
+      {"run", SourcePath("scenarios/paper/e3_sappc.yaml"), "--out", out.string(), "--set", "duration=100000",
+       "--set", "outputs.max_control_updates=1e9"},
+      [&] {
+        if (!fs::exists(out / "trace.csv.partial")) return false;
+        second = ppcbed::testing::RunPpcbed("run " + SourcePath("scenarios/paper/e4_sappc.yaml") + " --force --out " +
+                                    out.string());
+        return true;
+      });
+  EXPECT_EQ(second.code, 2) << second.output;
+  EXPECT_NE(second.output.find("is being written by another ppcbed"), std::string::npos) << second.output;
+  EXPECT_EQ(code, 130);
+  const nlohmann::json s = Summary(out);
+  EXPECT_EQ(s["status"], "interrupted");
+  EXPECT_NE(s["scenario"].get<std::string>().find("e3_sappc"), std::string::npos) << "the first run's summary";
+  EXPECT_EQ(TraceRows(out), s["control_updates"].get<long>());
+}
+
 TEST(RunFailuresTest, SigintEndsTheRunAsInterruptedWithItsFilesWritten) {
   const fs::path out = Out("sigint");
   // Interrupt once the run has started writing its trace.
