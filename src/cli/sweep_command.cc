@@ -5,14 +5,17 @@
 #include <chrono>
 #include <condition_variable>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <memory>
 #include <mutex>
 #include <set>
+#include <sstream>
 #include <thread>
 
 #include "config_error.h"
+#include "folder_lock.h"
 #include "mujoco_error.h"
 #include "number_format.h"
 #include "ordered_row_writer.h"
@@ -47,6 +50,9 @@ struct SweepPlan {
     return sets;
   }
   const ControllerChoice& ControllerOf(const GridPoint& p) const { return controllers[static_cast<size_t>(p.controller)]; }
+  // Each controller's first grid point, resolved (every default filled in): what --resume
+  // compares, so rows made with other settings are never continued under these.
+  std::vector<std::string> resolved_first_points;
 
   Json GridJson() const {
     Json axes = Json::array();
@@ -104,6 +110,8 @@ void CheckFirstPoints(SweepPlan* plan, ModelCache* cache) {
     const PreparedRun first =
         PrepareRun(plan->controllers[c].scenario, plan->SetsFor(plan->grid.Point(static_cast<long>(c) * cells)), cache);
     if (plan->controllers[c].label.empty()) plan->controllers[c].label = first.controller_name;
+    const size_t body = first.resolved_yaml.find('\n');  // after the comment naming the file
+    plan->resolved_first_points.push_back(first.resolved_yaml.substr(body + 1));
   }
 }
 
@@ -113,8 +121,33 @@ struct PreviousRows {
   bool in_order = true;
 };
 
+// The first line where two resolved scenarios differ, as "line N: 'a' → 'b'".
+std::string FirstDifference(const std::string& a, const std::string& b) {
+  std::istringstream in_a(a), in_b(b);
+  std::string line_a, line_b;
+  for (int line = 1;; ++line) {
+    const bool more_a = static_cast<bool>(std::getline(in_a, line_a)), more_b = static_cast<bool>(std::getline(in_b, line_b));
+    if (!more_a && !more_b) return "";
+    if (!more_a) line_a.clear();
+    if (!more_b) line_b.clear();
+    if (line_a != line_b) return "line " + std::to_string(line) + ": '" + line_a + "' → '" + line_b + "'";
+  }
+}
+
+// A sweep interrupted while writing (disk full, kill) may end in a partial row: cut the file
+// back to its last complete row before appending, so no row is glued to the next.
+void CutBackToLastCompleteRow(const fs::path& csv_path) {
+  std::ifstream in(csv_path, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (text.empty() || text.back() == '\n') return;
+  const size_t keep = text.rfind('\n') + 1;  // npos + 1 = 0 when no line is complete
+  fs::resize_file(csv_path, keep);
+  std::cerr << "ppcbed sweep --resume: dropped a truncated last row of " << csv_path.string() << "\n";
+}
+
 PreviousRows ResumeRows(const SweepPlan& plan, const fs::path& out) {
   const fs::path csv_path = out / "sweep.csv";
+  CutBackToLastCompleteRow(csv_path);
   const CsvTable previous = ReadCsv(csv_path.string());
   if (CsvLine(previous.header) != SweepHeader(plan.grid)) {
     throw InputError("--resume: '" + csv_path.string() + "' was written by a different sweep (columns differ)");
@@ -123,6 +156,15 @@ PreviousRows ResumeRows(const SweepPlan& plan, const fs::path& out) {
     const Json manifest = ReadJsonFile((out / "sweep.json").string());
     if (manifest["grid"] != plan.GridJson() || manifest["shard"] != plan.options.shard) {
       throw InputError("--resume: '" + plan.options.out_dir + "' holds a different grid, controllers or shard");
+    }
+    const Json& before = manifest["resolved_first_points"];
+    for (size_t c = 0; before.is_array() && c < before.size() && c < plan.resolved_first_points.size(); ++c) {
+      const std::string difference = FirstDifference(before[c].get<std::string>(), plan.resolved_first_points[c]);
+      if (!difference.empty()) {
+        throw InputError("--resume: the rows in '" + csv_path.string() + "' were made with other settings (" +
+                         plan.controllers[c].label + ", resolved scenario " + difference +
+                         "); resume with the same scenario and --set, or pass --force to start over");
+      }
     }
   }
   PreviousRows rows;
@@ -138,7 +180,10 @@ PreviousRows ResumeRows(const SweepPlan& plan, const fs::path& out) {
 
 PreviousRows ClaimSweepFolder(const SweepPlan& plan, const fs::path& out) {
   const SweepOptions& o = plan.options;
-  if (o.resume && fs::exists(out / "sweep.csv")) return ResumeRows(plan, out);
+  if (o.resume && fs::exists(out / "sweep.csv")) {
+    HoldFolderLock(o.out_dir);
+    return ResumeRows(plan, out);
+  }
   ClaimOutputFolder(o.out_dir, {"sweep.csv"}, o.force, "a sweep", "pass --resume to continue it or --force to replace it");
   return {};
 }
@@ -239,6 +284,7 @@ void WriteManifest(const SweepPlan& plan, const SweepOutcome& r, const fs::path&
   manifest["sets"] = o.sets;
   manifest["grid"] = plan.GridJson();
   manifest["shard"] = o.shard;
+  manifest["resolved_first_points"] = plan.resolved_first_points;
   manifest["rows"] = r.previous_rows + r.written;
   manifest["shard_size"] = static_cast<long>(plan.grid.ShardIndices(plan.shard).size());
   manifest["runs_this_call"] = r.written;

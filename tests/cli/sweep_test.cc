@@ -12,6 +12,7 @@
 #include "sweep_command.h"
 #include "sweep_merge_command.h"
 #include "sweep_grid.h"
+#include "input_error.h"
 #include "test_support.h"
 
 namespace ppcbed {
@@ -130,6 +131,41 @@ TEST(SweepTest, ResumeSkipsFinishedRowsAndEndsIdentical) {
   EXPECT_EQ(Slurp(full / "sweep.csv"), Slurp(partial / "sweep.csv"));
   std::ifstream manifest(partial / "sweep.json");
   EXPECT_EQ(nlohmann::json::parse(manifest)["runs_this_call"], 11);
+}
+
+// Rows made with other settings are never continued under new ones: --resume compares each
+// controller's resolved first point with the manifest's, and names the first difference.
+TEST(SweepTest, ResumeWithOtherSettingsIsRefused) {
+  const fs::path out = Out("resume_other");
+  ASSERT_EQ(RunSweep(E2Sweep(out)), 0);
+  SweepOptions o = E2Sweep(out);
+  o.resume = true;
+  o.sets = {"duration=2"};
+  try {
+    RunSweep(o);
+    FAIL() << "resumed rows of duration 3 under duration 2";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("'duration: 3' → 'duration: 2'"), std::string::npos) << error.what();
+  }
+}
+
+// A sweep killed mid-write (disk full) can leave a partial last row; --resume cuts it off and
+// reruns that point, so the result equals an uninterrupted sweep instead of a glued 27-field line.
+TEST(SweepTest, ResumeCutsBackATruncatedLastRow) {
+  const fs::path full = Out("cut_full"), cut = Out("cut_partial");
+  ASSERT_EQ(RunSweep(E2Sweep(full)), 0);
+  ASSERT_EQ(RunSweep(E2Sweep(cut)), 0);
+  const std::string text = Slurp(full / "sweep.csv");
+  const size_t third_row_end = [&] {
+    size_t at = 0;
+    for (int i = 0; i < 4; ++i) at = text.find('\n', at) + 1;
+    return at;
+  }();
+  std::ofstream(cut / "sweep.csv", std::ios::trunc) << text.substr(0, third_row_end + 20);  // 3 rows and a stub
+  SweepOptions o = E2Sweep(cut);
+  o.resume = true;
+  ASSERT_EQ(RunSweep(o), 0);
+  EXPECT_EQ(Slurp(cut / "sweep.csv"), text);
 }
 
 TEST(SweepTest, InvalidGridPointIsARowWithItsMessage) {
