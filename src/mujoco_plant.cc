@@ -38,6 +38,11 @@ MujocoPlant::MujocoPlant(const mjModel* model, const std::string& model_label,
     throw std::invalid_argument("joint '" + binding.joint + "' of model " + model_label +
                                 " must be a slide or hinge joint (one degree of freedom)");
   }
+  // The plant is x = (q, q̇) of that one joint: other degrees of freedom would move unseen.
+  if (model->nv != 1) {
+    throw std::invalid_argument("model " + model_label + " has " + std::to_string(model->nv) +
+                                " degrees of freedom; this plant binds one joint and needs exactly one (nv = 1)");
+  }
   qpos_adr_ = model->jnt_qposadr[joint];
   dof_ = model->jnt_dofadr[joint];
 
@@ -68,7 +73,12 @@ MujocoPlant::MujocoPlant(const mjModel* model, const std::string& model_label,
   }
   u_max_ = hi;
   if (model->actuator_forcelimited[a]) {
-    u_max_ = std::min(u_max_, std::min(-model->actuator_forcerange[2 * a], model->actuator_forcerange[2 * a + 1]));
+    const double f_lo = model->actuator_forcerange[2 * a], f_hi = model->actuator_forcerange[2 * a + 1];
+    if (!(f_hi > 0) || f_lo != -f_hi) {  // ū is one number: an asymmetric limit would apply more than it
+      throw std::invalid_argument("actuator '" + binding.actuator + "' needs a symmetric forcerange -f f (got " +
+                                  Num(f_lo) + " " + Num(f_hi) + ")");
+    }
+    u_max_ = std::min(u_max_, f_hi);
   }
 
   if (!binding.reference_body.empty()) {

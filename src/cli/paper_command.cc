@@ -8,6 +8,7 @@
 #include <iostream>
 #include <memory>
 
+#include "input_error.h"
 #include "number_format.h"
 #include "output_file.h"
 #include "paper_ablations.h"
@@ -234,6 +235,14 @@ int RunExperiments(const PaperOptions& options) {
   // --force: an interrupted paper must not leave the old one beside new runs.
   ClaimOutputFolder(options.out_dir, {"paper.md", "paper.json"}, options.force, "a paper run",
                     "choose another --out or pass --force");
+  // An earlier paper's runs (finished or interrupted) must not stay beside this one's.
+  if (fs::exists(out / "runs")) {
+    if (!options.force) {
+      throw InputError("output folder '" + options.out_dir + "' holds the runs of an earlier paper (runs/); " +
+                       "choose another --out or pass --force to replace them");
+    }
+    fs::remove_all(out / "runs");
+  }
   fs::create_directories(out / "runs");
   PaperRunner runner(options);
   const PaperResults results = RunAll(runner);

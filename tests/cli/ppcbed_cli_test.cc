@@ -60,8 +60,14 @@ TEST(PpcbedCliTest, TableComparesFinishedRuns) {
 
 TEST(PpcbedCliTest, PaperWritesTheComparisonAndEveryRun) {
   const fs::path out = Out("paper");
-  const Result r = Ppcbed("paper --out " + out.string());
+  // An earlier, interrupted paper's runs: refused without --force, removed with it.
+  fs::create_directories(out / "runs" / "e9_stale_run");
+  const Result refused = Ppcbed("paper --out " + out.string());
+  EXPECT_EQ(refused.code, 2);
+  EXPECT_NE(refused.output.find("holds the runs of an earlier paper"), std::string::npos) << refused.output;
+  const Result r = Ppcbed("paper --force --out " + out.string());
   ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_FALSE(fs::exists(out / "runs" / "e9_stale_run"));
   std::ifstream in(out / "paper.json");
   const nlohmann::json paper = nlohmann::json::parse(in);
   EXPECT_EQ(paper["runs"].size(), 20u + 8u + 12u);

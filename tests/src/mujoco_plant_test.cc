@@ -203,6 +203,23 @@ TEST(MujocoPlantBindingTest, ForceRangeTighterThanCtrlRangeIsTheSaturation) {
   EXPECT_EQ(plant.applied_input(), 3.0);
 }
 
+// ū is one number: an asymmetric forcerange (applying 8 N while the summary says ū = 5) is
+// refused like an asymmetric ctrlrange; a model with a second degree of freedom, which the
+// plant would neither observe nor control, is refused with its count.
+TEST(MujocoPlantBindingTest, AsymmetricForceRangeAndExtraDegreesOfFreedomAreRefused) {
+  MujocoWarningRecorder recorder;
+  const ModelPtr lopsided = ModelWithActuator(
+      R"(<motor name="a" joint="j" ctrllimited="true" ctrlrange="-10 10" forcelimited="true" forcerange="-5 8"/>)");
+  EXPECT_NE(BindingError(lopsided.get(), {"j", "a", ""}).find("symmetric forcerange -f f (got -5 8)"), std::string::npos);
+  const ModelPtr two = LoadModelFromString(R"(
+<mujoco>
+  <worldbody><body><joint name="j" type="slide" axis="1 0 0"/><geom type="box" size=".1 .1 .1" mass="1"/>
+    <body><joint name="k" type="hinge"/><geom type="sphere" size=".05" mass="1"/></body></body></worldbody>
+  <actuator><motor name="a" joint="j" ctrllimited="true" ctrlrange="-5 5"/></actuator>
+</mujoco>)");
+  EXPECT_NE(BindingError(two.get(), {"j", "a", ""}).find("has 2 degrees of freedom"), std::string::npos);
+}
+
 TEST(MujocoPlantBindingTest, DivergenceThatMujocoResetsIsAFault) {
   MujocoWarningRecorder recorder;
   const ModelPtr model = ModelWithActuator(R"(<motor name="a" joint="j" ctrllimited="true" ctrlrange="-5 5"/>)");
