@@ -31,6 +31,12 @@ option(PPCBED_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 if(PPCBED_SANITIZE OR PPCBED_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+  # A double converted to an integer out of its range is undefined; GCC's UBSan does not check
+  # it, clang's does (`make sanitize` builds with clang for that reason).
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    add_compile_options(-fsanitize=float-cast-overflow)
+    add_link_options(-fsanitize=float-cast-overflow)
+  endif()
 endif()
 if(PPCBED_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)

@@ -31,9 +31,10 @@ fuzz: deps
 	@cmake --build build-fuzz -j $(JOBS) --target scenario_fuzzer
 	@./scripts/fuzz.sh build-fuzz/fuzz/scenario_fuzzer $(FUZZ_SECONDS) $(FUZZ_RUNS) $(FUZZ_SEED)
 
-# The whole suite built with AddressSanitizer and UndefinedBehaviorSanitizer; any report fails.
+# The whole suite built by clang with AddressSanitizer and UndefinedBehaviorSanitizer (with
+# float-cast-overflow, which GCC's does not check); any report fails.
 sanitize: deps
-	@cmake -S . -B build-sanitize -DPPCBED_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+	@CC=clang CXX=clang++ cmake -S . -B build-sanitize -DPPCBED_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 	@cmake --build build-sanitize -j $(JOBS)
 	@cd build-sanitize && ctest --output-on-failure -j $(JOBS)
 
