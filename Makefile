@@ -24,12 +24,14 @@ demo: build
 test: build fuzz sanitize
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
-# libFuzzer on the scenario and --set parsers from the corpus in the repo: FUZZ_RUNS inputs from
-# FUZZ_SEED (repeatable), at most FUZZ_SECONDS.
+# libFuzzer on the scenario and --set parsers, and on the readers of ppcbed's own output files,
+# each from its corpus in the repo: FUZZ_RUNS inputs from FUZZ_SEED (repeatable), at most
+# FUZZ_SECONDS each.
 fuzz: deps
 	@CC=clang CXX=clang++ cmake -S . -B build-fuzz -DPPCBED_FUZZ=ON -DBUILD_TESTING=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
-	@cmake --build build-fuzz -j $(JOBS) --target scenario_fuzzer
-	@./scripts/fuzz.sh build-fuzz/fuzz/scenario_fuzzer $(FUZZ_SECONDS) $(FUZZ_RUNS) $(FUZZ_SEED)
+	@cmake --build build-fuzz -j $(JOBS) --target scenario_fuzzer reader_fuzzer
+	@./scripts/fuzz.sh build-fuzz/fuzz/scenario_fuzzer $(FUZZ_SECONDS) $(FUZZ_RUNS) $(FUZZ_SEED) fuzz/corpus
+	@./scripts/fuzz.sh build-fuzz/fuzz/reader_fuzzer $(FUZZ_SECONDS) $(FUZZ_RUNS) $(FUZZ_SEED) fuzz/reader_corpus
 
 # The whole suite built by clang with AddressSanitizer and UndefinedBehaviorSanitizer (with
 # float-cast-overflow, which GCC's does not check); any report fails.

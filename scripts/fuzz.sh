@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Runs the scenario fuzz target on a scratch copy of fuzz/corpus (the repo's corpus is not
+# Runs a fuzz target on a scratch copy of its corpus (default fuzz/corpus; the repo's corpus is not
 # modified): a fixed number of inputs from a fixed seed, so `make test` explores the same inputs
 # every time, capped in time. FUZZ_SEED=0 picks a random seed, for exploring by hand. A crash
 # fails, and its input is kept for fuzz/regressions/.
@@ -8,16 +8,18 @@ fuzzer=$1
 seconds=${2:-60}
 runs=${3:-60000}
 seed=${4:-1}
+corpus=${5:-fuzz/corpus}
+name=$(basename "$fuzzer")
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 mkdir -p "$work/corpus" build-fuzz/artifacts
-cp fuzz/corpus/* "$work/corpus/"
-log=build-fuzz/fuzz.log
+cp "$corpus"/* "$work/corpus/"
+log=build-fuzz/$name.log
 if ! "$fuzzer" -seed="$seed" -runs="$runs" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 \
       -artifact_prefix=build-fuzz/artifacts/ "$work/corpus" >"$log" 2>&1; then
   tail -n 40 "$log" >&2
-  echo "fuzz: the scenario fuzzer found a crash; its input is in build-fuzz/artifacts/ —" \
-       "copy it into fuzz/regressions/ and fix the parser" >&2
+  echo "fuzz: $name found a crash; its input is in build-fuzz/artifacts/ —" \
+       "copy it into fuzz/regressions/ and fix the code it reached" >&2
   exit 1
 fi
-echo "fuzz: $(grep -o 'Done [0-9]* runs in [0-9]* second(s)' "$log") from seed $seed, no crash ($log)"
+echo "fuzz: $name: $(grep -o 'Done [0-9]* runs in [0-9]* second(s)' "$log") from seed $seed, no crash ($log)"

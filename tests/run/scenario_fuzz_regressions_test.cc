@@ -7,6 +7,8 @@
 #include <sstream>
 
 #include "config_error.h"
+#include "input_error.h"
+#include "reader_input.h"
 #include "scenario_input.h"
 #include "test_support.h"
 
@@ -31,6 +33,27 @@ TEST(ScenarioFuzzRegressionsTest, EveryStoredInputEndsInSuccessOrAConfigError) {
     }
   }
   EXPECT_GE(replayed, 11);
+}
+
+// The reader fuzz target's corpus (fuzz/reader_corpus/): a damaged trace, sweep or summary ends
+// in an InputError, an intact one in success.
+TEST(ReaderFuzzRegressionsTest, EveryStoredInputEndsInSuccessOrAnInputError) {
+  int replayed = 0, refused = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(testing::SourcePath("fuzz/reader_corpus"))) {
+    std::ifstream in(entry.path(), std::ios::binary);
+    std::stringstream text;
+    text << in.rdbuf();
+    try {
+      ReadFileInput(text.str());
+    } catch (const InputError&) {
+      ++refused;
+    } catch (const std::exception& error) {
+      ADD_FAILURE() << entry.path() << ": " << error.what();
+    }
+    ++replayed;
+  }
+  EXPECT_GE(replayed, 5);
+  EXPECT_EQ(refused, 2) << "trace_truncated and sweep_short_row are damaged, the others intact";
 }
 
 }  // namespace
