@@ -113,9 +113,9 @@ void ClosedLoopRecorder::Record(double t, const Eigen::VectorXd& x, double yd, d
   row_[c++] = v;
   row_[c++] = u;
   for (Eigen::Index i = 0; i < signals.size(); ++i) row_[c++] = signals[i];
-  if (trace_ != nullptr) trace_->Row(row_);
-
   RunMetrics& m = metrics_;
+  if (trace_ != nullptr && m.control_updates % options_.trace_every == 0) trace_->Row(row_);
+
   ++m.control_updates;
   m.peak_abs_u = std::max(m.peak_abs_u, std::abs(u));
   m.peak_abs_v = std::max(m.peak_abs_v, std::abs(v));

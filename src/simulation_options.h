@@ -16,6 +16,7 @@ struct SimulationOptions {
   SignalSpec reference;
   double settling_band = 0.01;   // |e| band for the settling time, m
   double divergence_limit = 1e6; // |x_i| above this ends the run as diverged
+  long trace_every = 1;          // write every n-th control update to the trace (metrics use all)
   const std::atomic<bool>* stop = nullptr;  // set asynchronously (signal) to end as interrupted
 };
 

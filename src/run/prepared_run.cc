@@ -95,11 +95,11 @@ void RequireInputLimitIfModelled(const Controller& controller, const Plant& plan
 void RequireBoundedWork(const Scenario& s, double control_period, int columns, YamlSection& root) {
   const double updates = std::floor(s.duration / control_period + 1e-9);
   if (updates <= s.max_control_updates) return;
-  const double trace_mb = updates * columns * 20.0 / 1e6;  // ~20 characters per field
+  const double trace_mb = updates / s.trace_every * columns * 20.0 / 1e6;  // ~20 characters per field
   root.Fail("duration", FormatDouble(s.duration) + " s at a control period of " + FormatDouble(control_period) +
                             " s is " + FormatSignificant(updates, 3) + " control updates (a trace of about " +
                             FormatSignificant(trace_mb, 3) + " MB), more than outputs.max_control_updates = " +
-                            FormatDouble(s.max_control_updates) + "; raise outputs.max_control_updates to run it on purpose");
+                            FormatDouble(s.max_control_updates) + "; raise outputs.max_control_updates to run it on purpose (outputs.trace_every: n keeps every n-th row)");
 }
 
 }  // namespace
@@ -132,6 +132,7 @@ PreparedRun PrepareRun(const std::string& scenario_file, const std::vector<std::
   run.options.reference = s.reference;
   run.options.settling_band = s.settling_band;
   run.options.divergence_limit = s.divergence_limit;
+  run.options.trace_every = s.trace_every;
 
   YAML::Emitter emitter;
   emitter << YAML::Comment("resolved by ppcbed from " + scenario_file + ": every default filled in")

@@ -63,6 +63,7 @@ struct Scenario {
   double settling_band = 0.01;        // outputs.settling_band [m]
   double divergence_limit = 1e6;      // outputs.divergence_limit: |x_i| beyond it = diverged
   double max_control_updates = 1e6;   // outputs.max_control_updates: refuse longer runs (trace size)
+  int trace_every = 1;                // outputs.trace_every: trace.csv keeps every n-th update
   VideoScenario video;                // video: used by --video
 
   // Throws ParameterError with the dotted key of the first bad value.

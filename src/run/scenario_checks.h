@@ -25,6 +25,8 @@ inline std::string PositiveOrInfinite(double x) {
   return x > 0 ? "" : "must be > 0 or .inf (got " + FormatDouble(x) + ")";
 }
 
+inline std::string AtLeastOne(int n) { return n >= 1 ? "" : "must be a whole number >= 1 (got " + std::to_string(n) + ")"; }
+
 // H.264 with 4:2:0 chroma needs even frame sizes.
 template <int kLargest>
 std::string EvenPixels(int x) {

@@ -95,6 +95,7 @@ void VisitScenarioFields(V& v, S& s) {
     outputs.Number("settling_band", &s.settling_band, check::Positive);
     outputs.Number("divergence_limit", &s.divergence_limit, check::Positive);
     outputs.Number("max_control_updates", &s.max_control_updates, check::Positive);
+    outputs.Integer("trace_every", &s.trace_every, check::AtLeastOne);
   });
   v.Section("video", true, [&](V& video) { VisitVideoFields(video, s.video); });
   // Checks across fields.

@@ -9,6 +9,7 @@
 #include "config_error.h"
 #include "run_folder.h"
 #include "test_support.h"
+#include "trace_reader.h"
 
 namespace ppcbed {
 namespace {
@@ -96,6 +97,25 @@ TEST(PreparedRunTest, AFunnelThatReopensWithoutBoundEndsUnbounded) {
   const RunMetrics r = SimulatePrepared(rate, nullptr, nullptr);
   EXPECT_EQ(r.status, RunStatus::kOk);
   EXPECT_EQ(r.funnel_reopening, 1.0);
+}
+
+// outputs.trace_every thins the trace of a long run, not its metrics: every update still counts.
+TEST(PreparedRunTest, TraceEveryKeepsEveryNthRowAndTheSameMetrics) {
+  const std::string e3 = SourcePath("scenarios/paper/e3_sappc.yaml");
+  const fs::path all = TempDir("every1"), thin = TempDir("every7");
+  PreparedRun a = PrepareRun(e3, {"duration=1"});
+  PreparedRun b = PrepareRun(e3, {"duration=1", "outputs.trace_every=7"});
+  PrepareOutputFolder(all.string(), false);
+  PrepareOutputFolder(thin.string(), false);
+  const RunReport ra = ExecuteRun(a, all.string());
+  const RunReport rb = ExecuteRun(b, thin.string());
+  EXPECT_EQ(ra.metrics.iae, rb.metrics.iae);
+  EXPECT_EQ(ra.metrics.max_e_over_P, rb.metrics.max_e_over_P);
+  EXPECT_EQ(rb.metrics.control_updates, 1000);
+  const TraceTable full((all / "trace.csv").string()), sampled((thin / "trace.csv").string());
+  ASSERT_EQ(full.rows(), 1000u);
+  ASSERT_EQ(sampled.rows(), 143u);  // updates 0, 7, …, 994
+  for (size_t k = 0; k < sampled.rows(); ++k) EXPECT_EQ(sampled.Column("e")[k], full.Column("e")[7 * k]);
 }
 
 TEST(PreparedRunTest, ModelAndBindingErrorsAreNamed) {
