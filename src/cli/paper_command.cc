@@ -179,7 +179,7 @@ std::string PaperMarkdown(const PaperResults& r, const std::string& cross_md, co
         General(FindPaperRun(r.runs, PaperRunId("e2", "sappc", "ode", "1")).Number("initial.x2")) + ")\n\n";
   md += ScanLine("sappc", r.scan_sappc) + ScanLine("gppc", r.scan_gppc);
   const PaperRun& e2 = FindPaperRun(r.runs, PaperRunId("e2", "sappc", "ode", "1"));
-  md += "\nThe reading of θ̂̇ in v's term ∂α1/∂θ̂·θ̂̇ moves these limits the two readings differ "
+  md += "\nThe reading of θ̂̇ in v's term ∂α1/∂θ̂·θ̂̇ moves these limits (the two readings differ "
         "only while the projection acts, θ̂ on ‖θ̂‖ = θM with Γτ pointing out, as on E2 from large x1(0); "
         "`controller.adaptation_term`, derivation.md §7.5). Runs above: `" +
         e2.Text("controller.adaptation_term") + "`. With `" + r.other_adaptation_term + "`:\n\n";
