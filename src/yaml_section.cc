@@ -10,7 +10,8 @@ namespace ppcbed {
 std::string YamlOrigin::Where(const std::string& path, const YAML::Mark& mark) const {
   // The key itself or a section above it came from --set (e.g. --set controller={a: 1}).
   for (size_t end = path.size(); end != std::string::npos && end > 0; end = path.rfind('.', end - 1)) {
-    if (overridden.count(path.substr(0, end)) > 0) return "--set " + path.substr(0, end);
+    const auto it = overridden.find(path.substr(0, end));
+    if (it != overridden.end()) return it->second + " " + it->first;
   }
   if (mark.line < 0) return file;
   return file + ":" + std::to_string(mark.line + 1);

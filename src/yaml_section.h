@@ -5,6 +5,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <set>
@@ -15,12 +16,12 @@
 
 namespace ppcbed {
 
-// Where scenario text came from: file name, and the keys overridden by --set.
+// Where scenario text came from: file name, and the keys overridden on the command line.
 struct YamlOrigin {
   std::string file;
-  std::set<std::string> overridden;  // full dotted paths
+  std::map<std::string, std::string> overridden;  // full dotted path → the flag that set it (--set, --grid)
 
-  // "<file>:<line>" for a node of the file, or "--set <path>" for an override.
+  // "<file>:<line>" for a node of the file, or "--set <path>" (or "--grid <path>") for an override.
   std::string Where(const std::string& path, const YAML::Mark& mark) const;
 };
 

@@ -94,7 +94,9 @@ std::vector<long> SweepGrid::ShardIndices(const Shard& shard) const {
 
 std::vector<std::string> SweepGrid::Assignments(const GridPoint& point) const {
   std::vector<std::string> sets;
-  for (size_t a = 0; a < axes_.size(); ++a) sets.push_back(axes_[a].key + "=" + axes_[a].values[point.coordinates[a]]);
+  for (size_t a = 0; a < axes_.size(); ++a) {
+    sets.push_back("--grid " + axes_[a].key + "=" + axes_[a].values[point.coordinates[a]]);  // errors name --grid
+  }
   return sets;
 }
 

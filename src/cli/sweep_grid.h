@@ -38,7 +38,7 @@ class SweepGrid {
   // Indices of shard i/N: every index with index % N == i − 1, ascending.
   std::vector<long> ShardIndices(const Shard& shard) const;
   const std::vector<GridAxis>& axes() const { return axes_; }
-  // --set assignments of the point's axis values.
+  // The point's overrides, each written "--grid key=value" so that errors name --grid.
   std::vector<std::string> Assignments(const GridPoint& point) const;
 
  private:

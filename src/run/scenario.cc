@@ -67,10 +67,15 @@ ScenarioDocument ScenarioDocumentFromText(const std::string& text, const std::st
   return doc;
 }
 
-void ApplyOverride(ScenarioDocument* doc, const std::string& assignment) {
+void ApplyOverride(ScenarioDocument* doc, const std::string& given) {
+  // "--grid key=value" comes from a sweep axis; errors then name --grid, not --set.
+  const std::string grid_flag = "--grid ";
+  const bool from_grid = given.rfind(grid_flag, 0) == 0;
+  const std::string flag = from_grid ? "--grid" : "--set";
+  const std::string assignment = from_grid ? given.substr(grid_flag.size()) : given;
   const size_t eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0) {
-    throw ConfigError("--set " + assignment + ": expected key=value, e.g. --set initial.x1=0.3");
+    throw ConfigError(flag + " " + assignment + ": expected key=value, e.g. --set initial.x1=0.3");
   }
   const std::string key = assignment.substr(0, eq);
   const std::string text = assignment.substr(eq + 1);
@@ -78,7 +83,7 @@ void ApplyOverride(ScenarioDocument* doc, const std::string& assignment) {
   try {
     value = YAML::Load(text);
   } catch (const YAML::ParserException& error) {
-    throw ConfigError("--set " + key + ": value '" + text + "' is not valid YAML: " + error.msg);
+    throw ConfigError(flag + " " + key + ": value '" + text + "' is not valid YAML: " + error.msg);
   }
   if (!doc->root.IsMap()) throw ConfigError(doc->origin->file + ": the document must be a mapping of keys");
   std::vector<std::string> parts;
@@ -92,20 +97,20 @@ void ApplyOverride(ScenarioDocument* doc, const std::string& assignment) {
   std::vector<YAML::Node> chain = {doc->root};
   std::string prefix;
   for (size_t i = 0; i + 1 < parts.size(); ++i) {
-    if (parts[i].empty()) throw ConfigError("--set " + key + ": empty key component");
+    if (parts[i].empty()) throw ConfigError(flag + " " + key + ": empty key component");
     prefix += (i ? "." : "") + parts[i];
     YAML::Node child = chain.back()[parts[i]];
     if (!child.IsDefined() || child.IsNull()) {
       chain.back()[parts[i]] = YAML::Node(YAML::NodeType::Map);
       child = chain.back()[parts[i]];
     } else if (!child.IsMap()) {
-      throw ConfigError("--set " + key + ": '" + prefix + "' is a value, not a section");
+      throw ConfigError(flag + " " + key + ": '" + prefix + "' is a value, not a section");
     }
     chain.push_back(child);
   }
-  if (parts.back().empty()) throw ConfigError("--set " + key + ": empty key component");
+  if (parts.back().empty()) throw ConfigError(flag + " " + key + ": empty key component");
   chain.back()[parts.back()] = value;
-  doc->origin->overridden.insert(key);
+  doc->origin->overridden[key] = flag;
 }
 
 Scenario ParseScenario(YamlSection& root) {

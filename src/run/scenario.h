@@ -86,7 +86,8 @@ ScenarioDocument LoadScenarioDocument(const std::string& path, const std::vector
 ScenarioDocument ScenarioDocumentFromText(const std::string& text, const std::string& label,
                                           const std::vector<std::string>& overrides);
 
-// Applies one "dotted.key=value" override to `doc`. Throws ConfigError for bad syntax.
+// Applies one "dotted.key=value" override to `doc` (from --set; one written "--grid key=value"
+// came from a sweep axis, and errors about it name --grid). Throws ConfigError for bad syntax.
 void ApplyOverride(ScenarioDocument* doc, const std::string& assignment);
 
 // Reads every section but `controller:`, validates, and resolves the model path. `root`

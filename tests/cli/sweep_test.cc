@@ -52,7 +52,7 @@ TEST(SweepGridTest, RangesListsAndShards) {
   const GridPoint p = grid.Point(7);  // controller 1, a index 0, b index 1
   EXPECT_EQ(p.controller, 1);
   EXPECT_EQ(p.coordinates, (std::vector<int>{0, 1}));
-  EXPECT_EQ(grid.Assignments(p), (std::vector<std::string>{"a=1", "b=y"}));
+  EXPECT_EQ(grid.Assignments(p), (std::vector<std::string>{"--grid a=1", "--grid b=y"}));
   EXPECT_EQ(grid.ShardIndices(ParseShard("2/5")), (std::vector<long>{1, 6, 11}));
   EXPECT_THROW(ParseShard("0/3"), ConfigError);
   EXPECT_THROW(ParseShard("4/3"), ConfigError);

@@ -83,7 +83,7 @@ TEST(YamlSectionTest, ParameterErrorIsLocatedAtItsKey) {
 TEST(YamlSectionTest, OverriddenKeysAreAttributedToSet) {
   std::shared_ptr<YamlOrigin> origin;
   YamlSection s = Section("c:\n  x: 1\n", &origin);
-  origin->overridden.insert("c.x");
+  origin->overridden["c.x"] = "--set";
   YamlSection c = s.Section("c");
   const std::string error = ErrorOf([&] { c.Rethrow(ParameterError("x", "bad")); });
   EXPECT_EQ(error, "--set c.x: c.x: bad");
