@@ -16,6 +16,7 @@
 
 #include "config_error.h"
 #include "folder_lock.h"
+#include "io_error.h"
 #include "mujoco_error.h"
 #include "number_format.h"
 #include "ordered_row_writer.h"
@@ -134,20 +135,23 @@ std::string FirstDifference(const std::string& a, const std::string& b) {
   }
 }
 
-// A sweep interrupted while writing (disk full, kill) may end in a partial row: cut the file
-// back to its last complete row before appending, so no row is glued to the next.
-void CutBackToLastCompleteRow(const fs::path& csv_path) {
+// A sweep stopped while writing (disk full, kill) may end in a partial row: cut the file back
+// to its last complete row, so no row is glued to the next. True when it cut something.
+bool CutBackToLastCompleteRow(const fs::path& csv_path) {
   std::ifstream in(csv_path, std::ios::binary);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (text.empty() || text.back() == '\n') return;
+  if (text.empty() || text.back() == '\n') return false;
   const size_t keep = text.rfind('\n') + 1;  // npos + 1 = 0 when no line is complete
-  fs::resize_file(csv_path, keep);
-  std::cerr << "ppcbed sweep --resume: dropped a truncated last row of " << csv_path.string() << "\n";
+  std::error_code ignored;  // best effort: the caller reports the write failure either way
+  fs::resize_file(csv_path, keep, ignored);
+  return !ignored;
 }
 
 PreviousRows ResumeRows(const SweepPlan& plan, const fs::path& out) {
   const fs::path csv_path = out / "sweep.csv";
-  CutBackToLastCompleteRow(csv_path);
+  if (CutBackToLastCompleteRow(csv_path)) {
+    std::cerr << "ppcbed sweep --resume: dropped a truncated last row of " << csv_path.string() << "\n";
+  }
   const CsvTable previous = ReadCsv(csv_path.string());
   if (CsvLine(previous.header) != SweepHeader(plan.grid)) {
     throw InputError("--resume: '" + csv_path.string() + "' was written by a different sweep (columns differ)");
@@ -325,7 +329,7 @@ int RunSweep(const SweepOptions& options) {
   SweepOutcome outcome;
   outcome.previous_rows = static_cast<long>(previous.done.size());
   bool in_order = previous.in_order && !(appending && !todo.empty() && todo.front() < *previous.done.rbegin());
-  {
+  try {
     OutputFile file(csv_path, appending ? OutputFile::Mode::kAppend : OutputFile::Mode::kTruncate);
     if (!appending) file.Write(SweepHeader(plan.grid) + "\n");
     OrderedRowWriter writer(&file);
@@ -334,6 +338,10 @@ int RunSweep(const SweepOptions& options) {
     file.Commit();
     outcome.written = writer.written();
     in_order = in_order && writer.in_order();
+  } catch (const IoError& error) {  // the file is closed here: nothing more can reach it
+    const bool cut = CutBackToLastCompleteRow(csv_path);
+    throw IoError(std::string(error.what()) + (cut ? "; sweep.csv was cut back to its last complete row" : "") +
+                  "; --resume continues the sweep once there is room");
   }
   outcome.complete = !outcome.pool.interrupted && outcome.written == static_cast<long>(todo.size());
   if (outcome.complete && !in_order) WriteSortedSweepCsv(csv_path, ReadCsv(csv_path));

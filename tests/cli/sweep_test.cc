@@ -12,6 +12,7 @@
 #include "sweep_command.h"
 #include "sweep_merge_command.h"
 #include "sweep_grid.h"
+#include "csv.h"
 #include "input_error.h"
 #include "test_support.h"
 
@@ -166,6 +167,29 @@ TEST(SweepTest, ResumeCutsBackATruncatedLastRow) {
   o.resume = true;
   ASSERT_EQ(RunSweep(o), 0);
   EXPECT_EQ(Slurp(cut / "sweep.csv"), text);
+}
+
+// A full disk mid-sweep (a 64 KB file-size limit here): exit 5, and sweep.csv cut back to its
+// last complete row, so no partial row sits under the final name and --resume can continue.
+TEST(SweepTest, FullDiskLeavesOnlyCompleteRows) {
+  const fs::path out = Out("full_disk");
+  const std::string command = "bash -c \"trap '' XFSZ; ulimit -f 64; exec " + std::string(PPCBED_EXECUTABLE) +
+                              " sweep " + SourcePath("scenarios/paper/e2_sappc.yaml") +
+                              " --grid initial.x1=0:10:2000 --set duration=0.2 --out " + out.string() + "\" 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string output;
+  char buffer[4096];
+  for (size_t n; (n = fread(buffer, 1, sizeof(buffer), pipe)) > 0;) output.append(buffer, n);
+  const int status = pclose(pipe);
+  ASSERT_TRUE(WIFEXITED(status)) << output;
+  EXPECT_EQ(WEXITSTATUS(status), 5) << output;
+  EXPECT_NE(output.find("cut back to its last complete row"), std::string::npos) << output;
+  const std::string csv = Slurp(out / "sweep.csv");
+  ASSERT_GT(csv.size(), 1000u);
+  EXPECT_EQ(csv.back(), '\n');
+  EXPECT_NO_THROW(ReadCsv((out / "sweep.csv").string()));
+  EXPECT_FALSE(fs::exists(out / "sweep.json")) << "nothing claims the sweep finished";
 }
 
 TEST(SweepTest, InvalidGridPointIsARowWithItsMessage) {
