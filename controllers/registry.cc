@@ -1,5 +1,8 @@
 #include "registry.h"
 
+#include <algorithm>
+#include <stdexcept>
+
 #include "matrix_rows.h"
 
 #include "classic/saturated_pid.h"
@@ -96,6 +99,11 @@ std::unique_ptr<Controller> MakeController(YamlSection& section, int plant_order
     if (entry.name != name) continue;
     try {
       std::unique_ptr<Controller> controller = entry.make(section, plant_order);
+      for (const auto& key : section.read_keys()) {  // keeps entry.keys in step with what make() reads
+        if (std::find(entry.keys.begin(), entry.keys.end(), key) == entry.keys.end()) {
+          throw std::logic_error("controller '" + name + "' reads key '" + key + "' missing from its registry keys");
+        }
+      }
       section.RejectUnknownKeys();
       return controller;
     } catch (const ParameterError& error) {

@@ -59,6 +59,8 @@ class YamlSection {
   // The values read, defaults included, in reading order.
   YAML::Node Resolved() const { return resolved_; }
   const std::string& path() const { return path_; }
+  // Every key read so far, present or not (a read with a default counts).
+  const std::set<std::string>& read_keys() const { return known_; }
   const YamlOrigin& origin() const { return *origin_; }
   std::string FullKey(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
 

@@ -12,6 +12,7 @@
 #include <mutex>
 #include <set>
 #include <sstream>
+#include <string_view>
 #include <thread>
 
 #include "config_error.h"
@@ -137,14 +138,26 @@ std::string FirstDifference(const std::string& a, const std::string& b) {
 
 // A sweep stopped while writing (disk full, kill) may end in a partial row: cut the file back
 // to its last complete row, so no row is glued to the next. True when it cut something.
+// Reads backwards from the end in blocks: a sweep.csv can be hundreds of MB.
 bool CutBackToLastCompleteRow(const fs::path& csv_path) {
+  std::error_code error;
+  const std::uintmax_t size = fs::file_size(csv_path, error);
+  if (error || size == 0) return false;
   std::ifstream in(csv_path, std::ios::binary);
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (text.empty() || text.back() == '\n') return false;
-  const size_t keep = text.rfind('\n') + 1;  // npos + 1 = 0 when no line is complete
-  std::error_code ignored;  // best effort: the caller reports the write failure either way
-  fs::resize_file(csv_path, keep, ignored);
-  return !ignored;
+  std::string block(64 * 1024, '\0');
+  std::uintmax_t keep = 0, end = size;
+  for (bool last_byte = true; end > 0 && keep == 0;) {
+    const std::uintmax_t start = end > block.size() ? end - block.size() : 0;
+    in.seekg(static_cast<std::streamoff>(start));
+    in.read(block.data(), static_cast<std::streamsize>(end - start));
+    const size_t newline = std::string_view(block.data(), end - start).rfind('\n');
+    if (last_byte && newline == end - start - 1) return false;  // ends with a complete row
+    last_byte = false;
+    if (newline != std::string_view::npos) keep = start + newline + 1;
+    end = start;
+  }
+  fs::resize_file(csv_path, keep, error);  // keep = 0 when no row is complete; best effort
+  return !error;
 }
 
 PreviousRows ResumeRows(const SweepPlan& plan, const fs::path& out) {

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "config_error.h"
+#include "ppc/funnel_math.h"
 #include "simulation.h"
 
 namespace ppcbed::ppc {
@@ -28,6 +29,16 @@ PpcParams MsdParams(DecayLaw decay) {
   p.rho2 = 10;
   p.delta = 3;
   return p;
+}
+
+// The paper's E3/E4 reference y_d = −0.4 cos(2πt) − 0.2.
+SignalSpec PaperReference() {
+  SignalSpec spec;
+  spec.type = "sinusoid";
+  spec.a = -0.4;
+  spec.omega = 2 * M_PI;
+  spec.b = -0.2;
+  return spec;
 }
 
 std::string ConstructorError(const PpcParams& p, int order = 2) {
@@ -111,12 +122,7 @@ TEST_P(LyapunovIdentityTest, VDotEqualsMinusSumOfCkZkSquared) {
   p.gamma << 2, 0.5, 0.5, 1;
   const PpcBackstepping controller(p, 2);
   const Eigen::Vector2d theta(-8, -2);
-  SignalSpec ref_spec;
-  ref_spec.type = "sinusoid";
-  ref_spec.a = -0.4;
-  ref_spec.omega = 2 * M_PI;
-  ref_spec.b = -0.2;
-  const Signal reference(ref_spec);
+  const Signal reference(PaperReference());
   const auto names = controller.signals().names();
   const auto index = [&](const std::string& n) { return std::find(names.begin(), names.end(), n) - names.begin(); };
   const int z1i = index("z1"), z2i = index("z2");
@@ -350,12 +356,7 @@ TEST_P(TableIIIdentityTest, VDotMatchesEveryTermOfTheDesign) {
   const PpcBackstepping controller(p, 2);
   const Eigen::Vector2d theta(0.5, -1);
   const double u_max = 20, a = 1 - p.psi_inf * p.psi_inf, kappa = tc.damping ? 1 : 0;
-  SignalSpec ref_spec;
-  ref_spec.type = "sinusoid";
-  ref_spec.a = -0.4;
-  ref_spec.omega = 2 * M_PI;
-  ref_spec.b = -0.2;
-  const Signal reference(ref_spec);
+  const Signal reference(PaperReference());
   const auto names = controller.signals().names();
   const auto signal = [&](const ControlOutput& o, const std::string& n) {
     return o.signals[std::find(names.begin(), names.end(), n) - names.begin()];
@@ -403,7 +404,7 @@ TEST_P(TableIIIdentityTest, VDotMatchesEveryTermOfTheDesign) {
       if (ratio > 0.9 || pif < 2 * p.psi_inf) continue;
     }
     const double z1 = signal(o, "z1"), z2 = signal(o, "z2"), zeta = signal(o, "zeta"), e = x[0] - yd;
-    const double mu1 = (1 + zeta * zeta) / std::pow(1 - zeta * zeta, 2) / signal(o, "Psi") * a / std::pow(e * e + a, 1.5);
+    const double mu1 = Mu(zeta) / signal(o, "Psi") * EtaPrime(e, a);  // μ1 = μ β η'(e)
     const double dx = 1e-6;
     const double d_x1 = (signal(evaluate(t, x + Eigen::Vector2d(dx, 0), s), "alpha1") -
                          signal(evaluate(t, x - Eigen::Vector2d(dx, 0), s), "alpha1")) / (2 * dx);

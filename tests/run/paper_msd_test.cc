@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "ppc/funnel_math.h"
 #include "prepared_run.h"
 #include "test_support.h"
 #include "trace_capture.h"
@@ -122,7 +123,7 @@ TEST(PaperMsdVariantsTest, NonlinearDampingFailsInContinuousTimeOnE3Sappc) {
   const auto& last = o.trace.rows.back();
   const double a = 1 - 0.01 * 0.01, c1 = 20;
   const double zeta = last[o.trace.Column("zeta")], e = last[o.trace.Column("e")], psi = last[o.trace.Column("Psi")];
-  const double mu1 = (1 + zeta * zeta) / std::pow(1 - zeta * zeta, 2) / psi * a / std::pow(e * e + a, 1.5);
+  const double mu1 = ppc::Mu(zeta) / psi * ppc::EtaPrime(e, a);  // μ1 = μ β η'(e)
   const double xi = last[o.trace.Column("xi")], z1 = last[o.trace.Column("z1")];
   EXPECT_GT(std::abs(mu1 * xi), 100 * c1 * std::abs(z1));
 
