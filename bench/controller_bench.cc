@@ -49,7 +49,7 @@ int main(int argc, char** argv) {
     ppcbed::PreparedRun r = ppcbed::PrepareRun(root + "/scenarios/paper/" + scenario + ".yaml", {});
     ppcbed::ControlContext context;
     context.x = Eigen::Vector2d(0.3, -0.1);
-    context.reference.value = {-0.5, 0.2, 1.0, -3.0};
+    context.reference.value = {-0.5, 0.2, 1.0, -3.0, 4.0};
     context.input_limit = 20;
     context.t = 0.4;
     Eigen::VectorXd state = r.controller->InitialState(context);

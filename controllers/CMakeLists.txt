@@ -3,7 +3,8 @@
 add_library(ppcbed_controllers
   registry.cc
   classic/saturated_pid.cc
-  ppc/first_virtual_control.cc
+  ppc/backstepping_recursion.cc
+  ppc/decay_envelope.cc
   ppc/ppc_backstepping.cc
 )
 target_include_directories(ppcbed_controllers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

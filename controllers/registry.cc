@@ -24,9 +24,17 @@ ppc::PpcParams ReadPpcCommon(YamlSection& p, int order, ppc::DecayLaw decay) {
   ppc::PpcParams params;
   params.decay = decay;
   params.c = p.Vector("c");
-  params.phi1 = RowsToMatrix(p.Rows("phi1"));
-  const int r = static_cast<int>(params.phi1.rows());
-  if (order >= 2) params.phi2 = RowsToMatrix(p.Rows("phi2"));
+  for (int i = 1; i <= kMaxPlantOrder; ++i) {
+    const std::string key = "phi" + std::to_string(i);
+    if (i <= order) {
+      params.phi.push_back(p.Regressor(key));
+    } else if (p.Has(key)) {
+      p.Fail(key, "the plant has order " + std::to_string(order) + ", so the controller takes phi1 … phi" +
+                      std::to_string(order) + " only");
+    }
+  }
+  const int r = params.phi[0].size();
+  params.input_gain = p.Double("input_gain", 1.0);
   params.gamma = RowsToMatrix(p.Matrix("gamma", r));
   params.psi_inf = p.Double("psi_inf");
   params.theta_max = p.Double("theta_max");
@@ -68,8 +76,8 @@ std::unique_ptr<Controller> MakeGppc(YamlSection& p, int order) {
 
 // The keys of ReadPpcCommon, then the controller's own.
 std::vector<std::string> PpcKeys(std::vector<std::string> own) {
-  std::vector<std::string> keys = {"name",       "c",          "phi1",       "phi2",
-                                   "gamma",      "psi_inf",    "theta_max",  "theta_hat0",
+  std::vector<std::string> keys = {"name",       "c",          "phi1",       "phi2",       "phi3",       "phi4",
+                                   "input_gain", "gamma",      "psi_inf",    "theta_max",  "theta_hat0",
                                    "saturation", "compensator", "lambda",    "nonlinear_damping",
                                    "psi_form",   "adaptation_term"};
   keys.insert(keys.end(), own.begin(), own.end());

@@ -5,6 +5,7 @@ add_library(ppcbed_core
   closed_loop_recorder.cc
   continuous_integrators.cc
   csv.cc
+  expression.cc
   mujoco_error.cc
   mujoco_handles.cc
   mujoco_plant.cc

@@ -12,10 +12,15 @@ void OdePlantSpec::Validate() const {
   const int n = static_cast<int>(phi.size());
   if (n < 1) throw std::invalid_argument("plant order must be >= 1");
   for (int k = 0; k < n; ++k) {
-    if (phi[k].rows() != theta.size() || phi[k].cols() != n) {
-      throw std::invalid_argument("phi" + std::to_string(k + 1) + " must be " + std::to_string(theta.size()) + "x" +
-                                  std::to_string(n));
+    if (phi[k].size() != theta.size()) {
+      throw std::invalid_argument("phi" + std::to_string(k + 1) + " must have " + std::to_string(theta.size()) +
+                                  " entries, one per parameter (got " + std::to_string(phi[k].size()) + ")");
     }
+    const std::string problem = phi[k].StrictFeedbackProblem(k + 1);
+    if (!problem.empty()) throw std::invalid_argument("phi" + std::to_string(k + 1) + ": " + problem);
+  }
+  if (!(input_gain > 0) || !std::isfinite(input_gain)) {
+    throw std::invalid_argument("input_gain must be a positive number (got " + FormatDouble(input_gain) + ")");
   }
   if (!(input_limit > 0)) throw std::invalid_argument("input_limit must be > 0 (got " + FormatDouble(input_limit) + ")");
   if (!(control_period > 0)) throw std::invalid_argument("control_period must be > 0");
@@ -37,8 +42,8 @@ void OdePlant::Reset(const Eigen::VectorXd& x0) {
 void OdePlant::Derivative(double t, const Eigen::VectorXd& x, double u, Eigen::VectorXd* x_dot) const {
   const int n = order();
   for (int k = 0; k < n; ++k) {
-    const double drift = spec_.theta.dot(spec_.phi[k] * x);
-    (*x_dot)[k] = (k + 1 < n ? x[k + 1] : u + disturbance_.Value(t)) + drift;
+    const double drift = spec_.phi[k].Dot(spec_.theta, x.data());
+    (*x_dot)[k] = (k + 1 < n ? x[k + 1] : spec_.input_gain * u + disturbance_.Value(t)) + drift;
   }
 }
 

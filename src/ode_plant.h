@@ -1,5 +1,5 @@
 // The reference engine: a strict-feedback plant written as the paper writes it,
-//   ẋ_k = x_{k+1} + θᵀΦ_k x + d_k(t)   (k < n),     ẋ_n = Sat(v) + θᵀΦ_n x + d_n(t),
+//   ẋ_k = x_{k+1} + θᵀφ_k(x̄_k)   (k < n),     ẋ_n = b·Sat(v) + θᵀφ_n(x) + d(t),
 // integrated by Boost.Odeint's controlled Dormand–Prince 5(4) between control updates,
 // with the input held (zero-order hold) exactly as in the MuJoCo loop. The disturbance
 // enters channel n. No MuJoCo involved: it answers whether a result comes from the
@@ -11,13 +11,15 @@
 #include <vector>
 
 #include "plant.h"
+#include "regressor.h"
 #include "signals.h"
 
 namespace ppcbed {
 
 struct OdePlantSpec {
   Eigen::VectorXd theta;                // true parameters, r
-  std::vector<Eigen::MatrixXd> phi;     // Φ_1..Φ_n, each r × n
+  std::vector<Regressor> phi;           // φ_1..φ_n, each with r entries; φ_k reads x1..x_k only
+  double input_gain = 1.0;              // b > 0
   double input_limit = INFINITY;        // ū; ∞: no saturation
   SignalSpec disturbance;               // d_n(t)
   double control_period = 0.001;        // s

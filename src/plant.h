@@ -10,6 +10,10 @@
 
 namespace ppcbed {
 
+// The largest plant order n the controllers and the reference engine accept (the references
+// give y_d up to its 4th derivative, SignalSample::kMaxDerivative).
+inline constexpr int kMaxPlantOrder = 4;
+
 class Plant {
  public:
   virtual ~Plant() = default;

@@ -56,6 +56,7 @@ SignalSample Signal::Sample(double t) const {
       s.value[1] = -a * w * sn;
       s.value[2] = -a * w * w * c;
       s.value[3] = a * w * w * w * sn;
+      s.value[4] = a * w * w * w * w * c;
       break;
     }
   }

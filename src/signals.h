@@ -8,9 +8,9 @@
 
 namespace ppcbed {
 
-// value[k] = d^k s / dt^k at one instant, k = 0..3.
+// value[k] = d^k s / dt^k at one instant, k = 0..4 (a controller of order n ≤ 4 needs y_d^(n)).
 struct SignalSample {
-  static constexpr int kMaxDerivative = 3;
+  static constexpr int kMaxDerivative = 4;
   std::array<double, kMaxDerivative + 1> value{};
 };
 

@@ -294,6 +294,37 @@ std::vector<std::vector<double>> YamlSection::Rows(const std::string& key,
   return x;
 }
 
+ppcbed::Regressor YamlSection::Regressor(const std::string& key) {
+  std::optional<YAML::Node> found = Get(key);
+  if (!found) Fail(key, "required regressor is missing");
+  const YAML::Node value = *found;
+  if (!value.IsSequence() || value.size() == 0) {
+    Fail(key, "expected a list with one entry per parameter, e.g. [\"sin(x1)\", \"x2\"] or rows [[1, 0], [0, 1]], got " +
+                  TypeName(value));
+  }
+  if (value[0].IsSequence()) {
+    const ppcbed::Regressor phi = ppcbed::Regressor::FromMatrix(Rows(key));
+    return phi;
+  }
+  std::vector<Expression> entries;
+  for (size_t j = 0; j < value.size(); ++j) {
+    const YAML::Node entry = value[j];
+    if (!entry.IsScalar()) Fail(key, "entry " + std::to_string(j + 1) + " is not an expression or a number");
+    double number = 0;
+    if (ParseDouble(entry, &number)) {
+      entries.push_back(Expression::Constant(number));
+      continue;
+    }
+    try {
+      entries.push_back(Expression::Parse(entry.Scalar()));
+    } catch (const ExpressionError& error) {
+      Fail(key, "entry " + std::to_string(j + 1) + " \"" + entry.Scalar() + "\": " + error.what());
+    }
+  }
+  resolved_[key] = YAML::Clone(value);
+  return ppcbed::Regressor(std::move(entries));
+}
+
 std::vector<std::vector<double>> YamlSection::Matrix(const std::string& key, int size,
                                                      std::optional<std::vector<std::vector<double>>> fallback) {
   std::vector<std::vector<double>> x;

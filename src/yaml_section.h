@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "config_error.h"
+#include "regressor.h"
 
 namespace ppcbed {
 
@@ -44,6 +45,10 @@ class YamlSection {
   // A list of equal-length rows of numbers, any shape (e.g. a regressor matrix).
   std::vector<std::vector<double>> Rows(const std::string& key,
                                         std::optional<std::vector<std::vector<double>>> fallback = std::nullopt);
+  // A regressor: a list with one entry per component of θ, each an expression in x1 … xn or a
+  // number (`["sin(x1)", "x2"]`), or a matrix Φ (list of rows, φ = Φx). A bad expression is
+  // reported with its entry and the character where it goes wrong. Resolved as written.
+  ppcbed::Regressor Regressor(const std::string& key);
   // A nested mapping. A missing optional section reads as empty.
   YamlSection Section(const std::string& key, bool required = false);
 

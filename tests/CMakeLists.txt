@@ -19,6 +19,8 @@ ppcbed_test(core_tests
   src/simulation_test.cc
   src/yaml_section_test.cc
   src/continuous_integrators_test.cc
+  src/dual_test.cc
+  src/expression_test.cc
 )
 ppcbed_test(run_tests
   run/scenario_test.cc
@@ -32,7 +34,7 @@ ppcbed_test(run_tests
 ppcbed_test(controllers_tests
   controllers/saturated_pid_test.cc
   controllers/funnel_math_test.cc
-  controllers/first_virtual_control_test.cc
+  controllers/backstepping_recursion_test.cc
   controllers/ppc_backstepping_test.cc
   controllers/theorem1_test.cc
 )

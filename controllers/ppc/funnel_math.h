@@ -12,16 +12,29 @@
 
 #include <cmath>
 
+#include "dual.h"
+
 namespace ppcbed::ppc {
 
-inline double Eta(double e, double a) { return e / std::sqrt(e * e + a); }
-inline double EtaPrime(double e, double a) {
-  const double g = e * e + a;
-  return a / (g * std::sqrt(g));
+// Templated on the scalar so that the same lines serve plain doubles and the dual numbers
+// that differentiate them (dual.h); branches look at Value().
+template <class T>
+T Eta(const T& e, double a) {
+  using std::sqrt;
+  return e / sqrt(e * e + a);
 }
-inline double PerformanceI(double w, double a) {
-  const double gap = 1.0 - w * w;
-  return gap > 0 ? std::sqrt(a) * w / std::sqrt(gap) : (w > 0 ? INFINITY : -INFINITY);
+template <class T>
+T EtaPrime(const T& e, double a) {
+  using std::sqrt;
+  const T g = e * e + a;
+  return a / (g * sqrt(g));
+}
+template <class T>
+T PerformanceI(const T& w, double a) {
+  using std::sqrt;
+  const T gap = 1.0 - w * w;
+  if (Value(gap) > 0) return std::sqrt(a) * w / sqrt(gap);
+  return T(Value(w) > 0 ? INFINITY : -INFINITY);
 }
 inline double PerformanceIPrime(double w, double a) {
   const double gap = 1.0 - w * w;
@@ -33,10 +46,15 @@ inline double Mu(double zeta) {
   const double gap = 1.0 - zeta * zeta;
   return (1.0 + zeta * zeta) / (gap * gap);
 }
-inline double Delta1(double ratio, double rho1) { return rho1 * (ratio - 1.0) * (ratio - 1.0); }
-inline double Delta2(double abs_e, double p, double P, double rho2) {
-  if (!std::isfinite(P)) return 0.0;
-  return rho2 * std::log((p - abs_e) / (P - p) + 1.0);
+template <class T>
+T Delta1(const T& ratio, double rho1) {
+  return rho1 * (ratio - 1.0) * (ratio - 1.0);
+}
+template <class T>
+T Delta2(const T& abs_e, const T& p, const T& P, double rho2) {
+  using std::log;
+  if (!std::isfinite(Value(P))) return T(0.0);
+  return rho2 * log((p - abs_e) / (P - p) + 1.0);
 }
 
 }  // namespace ppcbed::ppc

@@ -15,8 +15,8 @@ namespace ppcbed {
 OdePlantSpec OdeScenario::Spec(const SignalSpec& disturbance, double control_period) const {
   OdePlantSpec spec;
   spec.theta = Eigen::Map<const Eigen::VectorXd>(theta.data(), static_cast<Eigen::Index>(theta.size()));
-  spec.phi.push_back(RowsToMatrix(phi1));
-  if (!phi2.empty()) spec.phi.push_back(RowsToMatrix(phi2));
+  spec.phi.assign(phi.begin(), phi.begin() + order());
+  spec.input_gain = input_gain;
   spec.input_limit = input_limit;
   spec.disturbance = disturbance;
   spec.control_period = control_period;
@@ -36,7 +36,8 @@ void Scenario::Validate() const {
 }
 
 Eigen::VectorXd Scenario::InitialState(int order) const {
-  return order == 1 ? Eigen::VectorXd::Constant(1, x1) : Eigen::VectorXd(Eigen::Vector2d(x1, x2));
+  const std::array<double, kMaxPlantOrder> all = {x1, x2, x3.value_or(0.0), x4.value_or(0.0)};
+  return Eigen::Map<const Eigen::VectorXd>(all.data(), order);
 }
 
 ScenarioDocument LoadScenarioDocument(const std::string& path, const std::vector<std::string>& overrides) {

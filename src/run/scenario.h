@@ -8,6 +8,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -23,13 +24,20 @@ namespace ppcbed {
 // The `ode:` section: the plant as the paper writes it, for the reference engine.
 struct OdeScenario {
   std::vector<double> theta;                  // ode.theta: true parameters (unknown to the controller)
-  std::vector<std::vector<double>> phi1, phi2;  // ode.phi1, ode.phi2: rows of Φ_i (no phi2: n = 1)
+  // ode.phi1 … ode.phi4: φ_i, an expression per parameter or a matrix Φ_i (regressor.h); the
+  // number given is the order n.
+  std::array<Regressor, kMaxPlantOrder> phi;
+  double input_gain = 1.0;                    // ode.input_gain: b in ẋ_n = b·u + θᵀφ_n + d, b > 0
   double input_limit = INFINITY;              // ode.input_limit [N]: ū; .inf = no saturation
   double abs_tol = 1e-10, rel_tol = 1e-10;    // ode.abs_tol, ode.rel_tol: Dormand–Prince tolerances
   bool continuous = false;                    // ode.continuous: control inside the integrator, no hold
   std::string integrator = "dopri5";          // ode.integrator (continuous only): dopri5 | cvode
 
-  int order() const { return phi2.empty() ? 1 : 2; }
+  int order() const {
+    int n = 0;
+    while (n < kMaxPlantOrder && !phi[static_cast<size_t>(n)].empty()) ++n;
+    return n;
+  }
   OdePlantSpec Spec(const SignalSpec& disturbance, double control_period) const;
 };
 
@@ -53,6 +61,7 @@ struct Scenario {
   std::optional<double> input_limit;  // plant.input_limit [N]: if given, must equal the model's ū
   double x1 = 0.0;                    // initial.x1 [m]
   double x2 = 0.0;                    // initial.x2 [m/s]
+  std::optional<double> x3, x4;       // initial.x3, initial.x4: plants of order 3, 4 (absent: 0)
   double duration = 0.0;              // duration [s]
   std::optional<double> timestep;     // physics.timestep [s]: overrides the model's
   std::string integrator;             // physics.integrator: Euler | RK4 | implicit; "" keeps the model's
@@ -68,7 +77,7 @@ struct Scenario {
 
   // Throws ParameterError with the dotted key of the first bad value.
   void Validate() const;
-  // x(0) for a plant of order 1 or 2.
+  // x(0) for a plant of order `order`.
   Eigen::VectorXd InitialState(int order) const;
 };
 

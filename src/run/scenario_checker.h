@@ -49,6 +49,9 @@ class ScenarioChecker {
   void Flag(const std::string&, const bool*) const {}
   void Numbers(const std::string&, const std::vector<double>*) const {}
   void Rows(const std::string&, const std::vector<std::vector<double>>*, bool) const {}
+  void Regressor(const std::string& key, const ppcbed::Regressor* x, bool required) const {
+    if (required && x->empty()) Check(key, "is required");
+  }
 
   template <class Visit>
   void Section(const std::string& key, bool, Visit visit) const {

@@ -2,12 +2,14 @@
 // reads after "<file>:<line>: <key>: ", or to "" when the value is fine.
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "number_format.h"
+#include "regressor.h"
 
 namespace ppcbed::check {
 
@@ -41,24 +43,27 @@ inline std::string FrameRate(double fps) {
 }
 
 // Φ_i of an ODE plant: one row per parameter, one column per state.
-inline std::string RegressorShape(const std::vector<std::vector<double>>& phi, size_t parameters, int order) {
-  if (phi.size() == parameters && !phi.empty() && phi.front().size() == static_cast<size_t>(order)) return "";
-  return "must have one row per parameter (" + std::to_string(parameters) + ") and one column per state (" +
-         std::to_string(order) + ")";
-}
-
-// Strict-feedback form: φ1 depends on x1 only.
-inline std::string StrictFeedback(const std::vector<std::vector<double>>& phi1, int order) {
-  for (const auto& row : phi1) {
-    if (order == 2 && row.size() == 2 && row[1] != 0.0) {
-      return "may depend on x1 only (strict-feedback form): its x2 column must be 0";
-    }
+// φ_i of the ode plant (i = 1 … kMaxPlantOrder): one entry per parameter, reading x1 … x_i
+// only (strict-feedback form), no φ_i after a missing one.
+template <size_t N>
+std::string RegressorFits(const std::array<Regressor, N>& phi, int i, size_t parameters) {
+  const Regressor& p = phi[static_cast<size_t>(i - 1)];
+  if (p.empty()) return "";
+  if (i > 1 && phi[static_cast<size_t>(i - 2)].empty()) {
+    return "is given without phi" + std::to_string(i - 1) + " (the order n is the number of phi_i, phi1 … phin)";
   }
-  return "";
+  if (static_cast<size_t>(p.size()) != parameters) {
+    return "must have one entry (or matrix row) per parameter in theta (" + std::to_string(parameters) + "), got " +
+           std::to_string(p.size());
+  }
+  return p.StrictFeedbackProblem(i);
 }
 
-inline std::string StateExists(double x2, int order) {
-  return order == 1 && x2 != 0.0 ? "the ode plant has order 1 (no phi2), so x2 does not exist" : "";
+// initial.x_k is given (x2: non-zero) but the ode plant has fewer states.
+inline std::string StateExists(int k, bool given, int order) {
+  if (!given || k <= order) return "";
+  return "the ode plant has order " + std::to_string(order) + " (phi1 … phi" + std::to_string(order) + "), so x" +
+         std::to_string(k) + " does not exist";
 }
 
 inline std::string PeriodFits(const std::optional<double>& period, double duration) {

@@ -13,6 +13,7 @@
 //   RequiredNumber(key, p, c)  a double with no default
 //   Integer(key, p, check), Flag(key, p)
 //   Numbers(key, p), Rows(key, p, required)   lists of numbers and of rows
+//   Regressor(key, p, required)               a regressor φ_i (regressor.h)
 //   Section(key, always, f)    a nested mapping, visited by f(V&) (read if always or present)
 //   OptionalSection(key, p, required, f)      a nested mapping into a std::optional<T>
 //   Check(key, problem)        fails with `problem` at key if it is not empty
@@ -46,16 +47,17 @@ template <class V, class S>
 void VisitOdeFields(V& v, S& ode) {
   v.Numbers("theta", &ode.theta);
   v.Check("theta", ode.theta.empty() ? "needs at least one parameter" : "");
-  v.Rows("phi1", &ode.phi1, true);
-  v.Rows("phi2", &ode.phi2, false);
+  for (int i = 1; i <= kMaxPlantOrder; ++i) v.Regressor("phi" + std::to_string(i), &ode.phi[i - 1], i == 1);
+  v.Number("input_gain", &ode.input_gain, check::Positive);
   v.Number("input_limit", &ode.input_limit, check::PositiveOrInfinite);
   v.Number("abs_tol", &ode.abs_tol, check::AboveZero);
   v.Number("rel_tol", &ode.rel_tol, check::AboveZero);
   v.Flag("continuous", &ode.continuous);
   v.Word("integrator", &ode.integrator, {"dopri5", "cvode"});
-  v.Check("phi1", check::RegressorShape(ode.phi1, ode.theta.size(), ode.order()));
-  if (!ode.phi2.empty()) v.Check("phi2", check::RegressorShape(ode.phi2, ode.theta.size(), ode.order()));
-  v.Check("phi1", check::StrictFeedback(ode.phi1, ode.order()));
+  for (int i = 1; i <= kMaxPlantOrder; ++i) {
+    const std::string key = "phi" + std::to_string(i);
+    v.Check(key, check::RegressorFits(ode.phi, i, ode.theta.size()));
+  }
 }
 
 template <class V, class S>
@@ -82,6 +84,8 @@ void VisitScenarioFields(V& v, S& s) {
   v.Section("initial", true, [&](V& initial) {
     initial.Number("x1", &s.x1, check::Finite);
     initial.Number("x2", &s.x2, check::Finite);
+    initial.Number("x3", &s.x3, check::Finite);
+    initial.Number("x4", &s.x4, check::Finite);
   });
   v.RequiredNumber("duration", &s.duration, check::Positive);
   v.Section("physics", s.engine == "mujoco", [&](V& physics) {
@@ -99,7 +103,11 @@ void VisitScenarioFields(V& v, S& s) {
   });
   v.Section("video", true, [&](V& video) { VisitVideoFields(video, s.video); });
   // Checks across fields.
-  if (s.engine == "ode" && s.ode) v.Check("initial.x2", check::StateExists(s.x2, s.ode->order()));
+  if (s.engine == "ode" && s.ode) {
+    v.Check("initial.x2", check::StateExists(2, s.x2 != 0.0, s.ode->order()));
+    v.Check("initial.x3", check::StateExists(3, s.x3.has_value(), s.ode->order()));
+    v.Check("initial.x4", check::StateExists(4, s.x4.has_value(), s.ode->order()));
+  }
   v.Check("control_period", check::PeriodFits(s.control_period, s.duration));
 }
 

@@ -50,6 +50,9 @@ class ScenarioReader {
   void Rows(const std::string& key, std::vector<std::vector<double>>* x, bool required) {
     if (required || section_.Has(key)) *x = section_.Rows(key);
   }
+  void Regressor(const std::string& key, ppcbed::Regressor* x, bool required) {
+    if (required || section_.Has(key)) *x = section_.Regressor(key);
+  }
 
   template <class Visit>
   void Section(const std::string& key, bool always, Visit visit) {

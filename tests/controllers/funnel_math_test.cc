@@ -61,7 +61,7 @@ TEST(FunnelMathTest, Delta2Properties) {
     previous = value;
   }
   EXPECT_LT(Delta2(P - 1e-12, p, P, rho2), -200.0) << "→ −∞ as |e| → P";
-  EXPECT_EQ(Delta2(5.0, p, INFINITY, rho2), 0.0) << "limit while P = ∞";
+  EXPECT_EQ(Delta2(5.0, p, double(INFINITY), rho2), 0.0) << "limit while P = ∞";
 }
 
 }  // namespace

@@ -21,8 +21,7 @@ PpcParams MsdParams(DecayLaw decay) {
   p.psi_inf = 0.01;
   p.theta_max = 10;
   p.theta_hat0 = Eigen::Vector2d::Zero();
-  p.phi1 = Eigen::Matrix2d::Zero();
-  p.phi2 = Eigen::Matrix2d::Identity();
+  p.phi = {Regressor::FromMatrix({{0, 0}, {0, 0}}), Regressor::FromMatrix({{1, 0}, {0, 1}})};
   p.saturation = false;
   p.lambda = 20;
   p.rho1 = 25;
@@ -68,7 +67,12 @@ TEST(PpcBacksteppingTest, ConstructorRejectsAndQuotesBadParameters) {
   EXPECT_EQ(with([](PpcParams& q) { q.theta_max = -2; }), "theta_max: must be a positive number (got -2)");
   EXPECT_EQ(with([](PpcParams& q) { q.rho1 = 0; }), "rho1: must be a positive number (got 0)");
   EXPECT_EQ(with([](PpcParams& q) { q.eps0 = -1; }), "eps0: must be >= 0 (got -1)");
-  EXPECT_EQ(with([](PpcParams& q) { q.phi1(0, 1) = 1; }).rfind("phi1: may depend on x1 only", 0), 0u);
+  EXPECT_EQ(with([](PpcParams& q) { q.phi[0] = Regressor::FromMatrix({{0, 1}, {0, 0}}); }),
+            "phi1: entry 1 (\"1*x2\") reads x2, but phi1 may read x1 … x1 only (strict-feedback form)");
+  EXPECT_EQ(with([](PpcParams& q) { q.phi.pop_back(); }), "phi2: the plant has order 2: give phi1 … phi2 (got 1)");
+  EXPECT_EQ(with([](PpcParams& q) { q.phi[1] = Regressor({Expression::Parse("x2")}); }),
+            "phi2: must have 2 entries like phi1 (got 1)");
+  EXPECT_EQ(with([](PpcParams& q) { q.input_gain = 0; }), "input_gain: must be a positive number (got 0)");
   EXPECT_EQ(with([](PpcParams& q) { q.saturation = true; q.lambda = 0; }), "lambda: must be a positive number in 1/s (got 0)");
   EXPECT_EQ(with([](PpcParams& q) { q.saturation = true; q.rho2 = -3; }), "rho2: must be a positive number (got -3)");
   PpcParams g = MsdParams(DecayLaw::kFixed);
@@ -76,7 +80,7 @@ TEST(PpcBacksteppingTest, ConstructorRejectsAndQuotesBadParameters) {
   EXPECT_EQ(ConstructorError(g), "delta: must be a positive number in 1/s (got 0)");
   PpcParams first = MsdParams(DecayLaw::kAdaptive);
   first.c = {5};
-  first.phi1 = Eigen::MatrixXd::Ones(2, 1);
+  first.phi = {Regressor::FromMatrix({{1}, {1}})};
   first.saturation = true;
   EXPECT_EQ(ConstructorError(first, 1).rfind("saturation: Table II needs n >= 2", 0), 0u);
 }
@@ -211,9 +215,7 @@ PpcParams E2Params() {
   p.psi_inf = 0.05;
   p.theta_max = 2;
   p.theta_hat0 = Eigen::VectorXd::Zero(1);
-  p.phi1 = Eigen::MatrixXd(1, 2);
-  p.phi1 << 1, 0;
-  p.phi2 = Eigen::MatrixXd::Zero(1, 2);
+  p.phi = {Regressor::FromMatrix({{1, 0}}), Regressor::FromMatrix({{0, 0}})};
   p.saturation = true;
   p.lambda = 5;
   p.rho1 = 2;
@@ -344,8 +346,7 @@ TEST_P(TableIIIdentityTest, VDotMatchesEveryTermOfTheDesign) {
   p.gamma << 2, 0.5, 0.5, 1;
   p.psi_inf = 0.05;
   p.theta_max = 3;
-  p.phi1 << 1, 0, 0, 0;
-  p.phi2 << 0, 0, 0, 1;
+  p.phi = {Regressor::FromMatrix({{1, 0}, {0, 0}}), Regressor::FromMatrix({{0, 0}, {0, 1}})};
   p.saturation = true;
   p.lambda = 5;
   p.rho1 = 2;

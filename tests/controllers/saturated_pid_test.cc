@@ -10,7 +10,7 @@ namespace {
 ControlContext Context(double x1, double x2, double yd, double yd_dot) {
   ControlContext c;
   c.x = Eigen::Vector2d(x1, x2);
-  c.reference.value = {yd, yd_dot, 0, 0};
+  c.reference.value = {yd, yd_dot, 0, 0, 0};
   c.input_limit = 20.0;
   return c;
 }

@@ -29,7 +29,7 @@ TEST_P(Theorem1Test, ErrorStaysInsideThePerformanceIndexFunction) {
   p.psi_inf = 0.05;
   p.theta_max = 2;
   p.theta_hat0 = Eigen::VectorXd::Zero(1);
-  p.phi1 = Eigen::MatrixXd::Ones(1, 1);
+  p.phi = {Regressor::FromMatrix({{1}})};
   p.saturation = false;
   p.rho1 = 1;
   p.eps0 = 0;
@@ -38,7 +38,7 @@ TEST_P(Theorem1Test, ErrorStaysInsideThePerformanceIndexFunction) {
 
   OdePlantSpec plant_spec;
   plant_spec.theta = Eigen::VectorXd::Ones(1);
-  plant_spec.phi = {Eigen::MatrixXd::Ones(1, 1)};
+  plant_spec.phi = {Regressor::FromMatrix({{1}})};
   plant_spec.control_period = 1e-4;
   OdePlant plant(plant_spec);
 
