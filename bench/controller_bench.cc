@@ -5,8 +5,10 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <algorithm>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "mujoco_error.h"
 #include "prepared_run.h"
@@ -45,15 +47,29 @@ int main(int argc, char** argv) {
 
   std::printf("%-34s %12s %14s\n", "operation", "ns/call", "ratio to step");
   std::printf("%-34s %12.1f %14.3f\n", "mj_step (msd.xml, RK4)", step_ns, 1.0);
-  for (const char* scenario : {"e3_sappc", "e3_gppc", "../msd_pd"}) {
-    ppcbed::PreparedRun r = ppcbed::PrepareRun(root + "/scenarios/paper/" + scenario + ".yaml", {});
+  // One update at a state inside the funnel after the start (δ > 0), for n = 1 … 4.
+  struct Case {
+    const char* scenario;
+    std::vector<double> x;
+  };
+  const std::vector<Case> cases = {
+      {"paper/e1_sappc", {0.3}},          {"paper/e1_gppc", {0.3}},
+      {"paper/e3_sappc", {0.3, -0.1}},    {"paper/e3_gppc", {0.3, -0.1}},
+      {"msd_pd", {0.3, -0.1}},            {"higher_order/pendulum_lag_sappc", {0.3, -0.1, 0.5}},
+      {"higher_order/pendulum_lag_gppc", {0.3, -0.1, 0.5}},
+      {"higher_order/flexible_joint_sappc", {0.3, -0.1, 0.5, 0.2}},
+      {"higher_order/flexible_joint_gppc", {0.3, -0.1, 0.5, 0.2}}};
+  for (const Case& c : cases) {
+    ppcbed::PreparedRun r = ppcbed::PrepareRun(root + "/scenarios/" + c.scenario + ".yaml", {});
     ppcbed::ControlContext context;
-    context.x = Eigen::Vector2d(0.3, -0.1);
-    context.reference.value = {-0.5, 0.2, 1.0, -3.0, 4.0};
+    context.x = Eigen::Map<const Eigen::VectorXd>(c.x.data(), static_cast<Eigen::Index>(c.x.size()));
+    context.reference.value = {0.2, 0.2, 1.0, -3.0, 4.0};
     context.input_limit = 20;
     context.t = 0.4;
     Eigen::VectorXd state = r.controller->InitialState(context);
-    if (state.size() > 2) state[2] = 3.0;  // δ > 0 (sappc)
+    const auto names = r.controller->states().names();
+    const auto delta = std::find(names.begin(), names.end(), "delta");
+    if (delta != names.end()) state[delta - names.begin()] = 3.0;  // δ > 0 (sappc)
     ppcbed::ControlOutput out = ppcbed::SizedOutput(*r.controller);
     double sink = 0;
     const double ns = BestNanosecondsPerCall(iterations, [&] {
@@ -61,7 +77,8 @@ int main(int argc, char** argv) {
       r.controller->Evaluate(context, state, &out);
       sink += out.v;
     });
-    const std::string label = r.controller->name() + " Evaluate (n = 2)";
+    if (out.funnel_violated) std::printf("(outside the funnel: %s)\n", c.scenario);
+    const std::string label = r.controller->name() + " Evaluate (n = " + std::to_string(c.x.size()) + ")";
     std::printf("%-34s %12.1f %14.3f\n", label.c_str(), ns, ns / step_ns);
     if (sink == 42.0) std::puts("");  // keep the calls observable
   }

@@ -38,6 +38,8 @@ class Expression {
   const std::string& text() const { return text_; }
   // The largest j of the x_j it reads; 0 for a constant.
   int HighestState() const;
+  // The constant 0 (what a zero matrix entry or "0" gives): callers may skip its products.
+  bool IsZero() const { return nodes_[static_cast<size_t>(root_)].op == Op::kConstant && nodes_[static_cast<size_t>(root_)].value == 0.0; }
   // x[j−1] is x_j.
   template <class T>
   T Evaluate(const T* x) const {

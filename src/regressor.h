@@ -40,7 +40,9 @@ class Regressor {
   template <class T, class Theta>
   T Dot(const Theta& theta, const T* x) const {
     T sum(0.0);
-    for (size_t j = 0; j < entries_.size(); ++j) sum = sum + theta[static_cast<int>(j)] * entries_[j].Evaluate<T>(x);
+    for (size_t j = 0; j < entries_.size(); ++j) {
+      if (!entries_[j].IsZero()) sum = sum + theta[static_cast<int>(j)] * entries_[j].Evaluate<T>(x);
+    }
     return sum;
   }
   // "" when φ_i (order i) reads only x1 … x_i, else why not (strict-feedback form).

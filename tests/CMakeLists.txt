@@ -30,6 +30,7 @@ ppcbed_test(run_tests
   run/paper_msd_test.cc
   run/cross_engine_test.cc
   run/paper_claims_test.cc
+  run/higher_order_test.cc
 )
 ppcbed_test(controllers_tests
   controllers/saturated_pid_test.cc

@@ -52,8 +52,11 @@ T Shifted(const std::array<double, kMaxPlantOrder + 1>& c, int k, int n, const T
 
 template <class T, int N, int R>
 std::array<T, R> RegressorAt(const Context& k, int i, const Point<T, N, R>& w) {
-  std::array<T, R> phi;
-  k.design.phi[static_cast<size_t>(i - 1)].Evaluate(w.x.data(), &phi);
+  std::array<T, R> phi{};
+  const auto& entries = k.design.phi[static_cast<size_t>(i - 1)].entries();
+  for (int j = 0; j < R; ++j) {
+    if (!entries[static_cast<size_t>(j)].IsZero()) phi[j] = entries[static_cast<size_t>(j)].Evaluate(w.x.data());
+  }
   return phi;
 }
 
@@ -111,13 +114,18 @@ Step<T, N, R> First(const Context& k, const Point<T, N, R>& w) {
   return out;
 }
 
-// w with x1 … x_{N−1}, θ̂ and s as the M = N + R variables of the next level down.
-template <int M, class T, int N, int R>
-Point<Dual<T, M>, N, R> Seed(const Point<T, N, R>& w) {
-  Point<Dual<T, M>, N, R> out;
-  for (int k = 0; k < N; ++k) out.x[k] = k + 1 < N ? Dual<T, M>::Variable(w.x[k], k) : Dual<T, M>(w.x[k]);
-  for (int j = 0; j < R; ++j) out.theta[j] = Dual<T, M>::Variable(w.theta[j], N - 1 + j);
-  out.s = Dual<T, M>::Variable(w.s, N - 1 + R);
+// The width of the duals that differentiate α_i: its variables x1 … x_i, θ̂ (R) and s.
+template <int I, int R>
+inline constexpr int kWidth = I + R + 1;
+
+// w with x1 … x_I, θ̂ and s as the variables of α_I (the other x_k held).
+template <int I, class T, int N, int R>
+Point<Dual<T, kWidth<I, R>>, N, R> Seed(const Point<T, N, R>& w) {
+  using D = Dual<T, kWidth<I, R>>;
+  Point<D, N, R> out;
+  for (int k = 0; k < N; ++k) out.x[k] = k < I ? D::Variable(w.x[k], k) : D(w.x[k]);
+  for (int j = 0; j < R; ++j) out.theta[j] = D::Variable(w.theta[j], I + j);
+  out.s = D::Variable(w.s, I + R);
   return out;
 }
 
@@ -151,18 +159,23 @@ Built<T, R> BuildStep(const Context& k, int i, const Point<T, N, R>& w, const Du
                       const Step<T, N, R>& prev, const T& z_shift) {
   Built<T, R> out;
   out.z = w.x[i - 1] - alpha_low.v - z_shift;
+  static_assert(M >= R + 1);
+  constexpr int kTheta = M - R - 1;  // = i − 1: α_{i−1}'s partials are x1 … x_{i−1}, θ̂, s
   std::array<T, R> omega = RegressorAt(k, i, w);
-  T known = alpha_low.d[N - 1 + R];  // ∂α_{i−1}/∂s
+  T known = alpha_low.d[kTheta + R];  // ∂α_{i−1}/∂s
   T sum_sq(0.0);
   for (int m = 1; m < i; ++m) {
     const T& d_xm = alpha_low.d[m - 1];
-    const std::array<T, R> phi_m = RegressorAt(k, m, w);
-    for (int j = 0; j < R; ++j) omega[j] = omega[j] - d_xm * phi_m[j];
+    const Regressor& phi = k.design.phi[static_cast<size_t>(m - 1)];
+    for (int j = 0; j < R; ++j) {
+      const Expression& entry = phi.entries()[static_cast<size_t>(j)];
+      if (!entry.IsZero()) omega[j] = omega[j] - d_xm * entry.Evaluate(w.x.data());
+    }
     known = known + d_xm * w.x[m];
     sum_sq = sum_sq + d_xm * d_xm;
   }
   for (int j = 0; j < R; ++j) {
-    out.dtheta[j] = alpha_low.d[N - 1 + j];
+    out.dtheta[j] = alpha_low.d[kTheta + j];
     out.tau[j] = prev.tau[j] + omega[j] * out.z;
   }
   const std::array<T, R> gamma_omega = TimesGamma(k, omega);
@@ -179,8 +192,8 @@ Step<T, N, R> Level(const Context& k, const Point<T, N, R>& w) {
   if constexpr (I == 1) {
     return First(k, w);
   } else {
-    constexpr int M = N + R;
-    const Step<Dual<T, M>, N, R> low = Level<I - 1>(k, Seed<M>(w));
+    constexpr int M = kWidth<I - 1, R>;
+    const Step<Dual<T, M>, N, R> low = Level<I - 1>(k, Seed<I - 1>(w));
     Step<T, N, R> out = ValuesOf(low);
     if (out.violated) return out;
     const Built<T, R> b = BuildStep(k, I, w, low.alpha, out, T(0.0));
@@ -247,8 +260,8 @@ RecursionResult BacksteppingRecursion::EvaluateFor(const RecursionInput& in) con
     last = First(k, w);
     out.partial = last.alpha;
   } else {
-    constexpr int M = N + R;
-    const Step<Dual<double, M>, N, R> low = Level<N - 1>(k, Seed<M>(w));
+    constexpr int M = kWidth<N - 1, R>;
+    const Step<Dual<double, M>, N, R> low = Level<N - 1>(k, Seed<N - 1>(w));
     last = ValuesOf(low);
     if (!last.violated) {
       const Built<double, R> b = BuildStep(k, N, w, low.alpha, last, in.z_shift);
@@ -272,9 +285,9 @@ std::vector<double> BacksteppingRecursion::LastGradientFor(const RecursionInput&
   if constexpr (N == 1) {
     throw std::invalid_argument("LastGradient needs n >= 2");
   } else {
-    constexpr int M = N + R;
+    constexpr int M = kWidth<N - 1, R>;
     const Context k{design_, in, N};
-    const Step<Dual<double, M>, N, R> low = Level<N - 1>(k, Seed<M>(TopPoint<N, R>(in)));
+    const Step<Dual<double, M>, N, R> low = Level<N - 1>(k, Seed<N - 1>(TopPoint<N, R>(in)));
     std::vector<double> out = {low.alpha.v};
     out.insert(out.end(), low.alpha.d.begin(), low.alpha.d.end());
     return out;

@@ -60,8 +60,13 @@ std::vector<BadValue> OdeCases() {
   return {
       {"ode.input_limit=0", [](Scenario* s) { s->ode->input_limit = 0; }, "ode.input_limit", "must be > 0 or .inf (got 0)"},
       {"ode.abs_tol=-1e-9", [](Scenario* s) { s->ode->abs_tol = -1e-9; }, "ode.abs_tol", "must be > 0 (got -1e-09)"},
-      {"ode.phi1=[[1, 1]]", [](Scenario* s) { s->ode->phi1 = {{1, 1}}; }, "ode.phi1", "may depend on x1 only (strict-feedback form): its x2 column must be 0"},
-      {"ode.phi2=[[0, 1], [1, 0]]", [](Scenario* s) { s->ode->phi2 = {{0, 1}, {1, 0}}; }, "ode.phi2", "must have one row per parameter (1) and one column per state (2)"},
+      {"ode.phi1=[[1, 1]]", [](Scenario* s) { s->ode->phi[0] = Regressor::FromMatrix({{1, 1}}); }, "ode.phi1",
+       "entry 1 (\"1*x1 + 1*x2\") reads x2, but phi1 may read x1 … x1 only (strict-feedback form)"},
+      {"ode.phi2=[[0, 1], [1, 0]]", [](Scenario* s) { s->ode->phi[1] = Regressor::FromMatrix({{0, 1}, {1, 0}}); },
+       "ode.phi2", "must have one entry (or matrix row) per parameter in theta (1), got 2"},
+      {"ode.phi2=['x3']", [](Scenario* s) { s->ode->phi[1] = Regressor({Expression::Parse("x3")}); }, "ode.phi2",
+       "entry 1 (\"x3\") reads x3, but phi2 may read x1 … x2 only (strict-feedback form)"},
+      {"ode.input_gain=0", [](Scenario* s) { s->ode->input_gain = 0; }, "ode.input_gain", "must be > 0 (got 0)"},
       {"ode.theta=[]", [](Scenario* s) { s->ode->theta.clear(); }, "ode.theta", "needs at least one parameter"},
       {"ode.integrator=rk45", [](Scenario* s) { s->ode->integrator = "rk45"; }, "ode.integrator", "'rk45' is not one of dopri5, cvode"},
   };
