@@ -42,6 +42,8 @@ class ExpressionParser {
     return true;
   }
   int Add(Op op, int a = -1, int b = -1, double value = 0.0, int state = 0) {
+    // Evaluation recurses over the tree (with nested duals, kilobytes a level): keep it small.
+    if (out_.nodes_.size() >= kMaxNodes) Fail("longer than " + std::to_string(kMaxNodes) + " numbers, states and operations");
     out_.nodes_.push_back({op, a, b, value, state});
     return static_cast<int>(out_.nodes_.size()) - 1;
   }
@@ -72,10 +74,20 @@ class ExpressionParser {
       }
     }
   }
+  // Every recursion passes here: a bound on the depth keeps parsing and evaluation off the
+  // end of the stack whatever the text.
   int Unary() {
-    if (Accept("-")) return Add(Op::kNeg, Unary());
-    if (Accept("+")) return Unary();
-    return Power();
+    if (++depth_ > kMaxDepth) Fail("nested more than " + std::to_string(kMaxDepth) + " levels deep");
+    int node;
+    if (Accept("-")) {
+      node = Add(Op::kNeg, Unary());
+    } else if (Accept("+")) {
+      node = Unary();
+    } else {
+      node = Power();
+    }
+    --depth_;
+    return node;
   }
   int Power() {
     const int base = Primary();
@@ -132,8 +144,11 @@ class ExpressionParser {
     return Add(f->second, argument);
   }
 
+  static constexpr int kMaxDepth = 100;
+  static constexpr size_t kMaxNodes = 200;
   const std::string& text_;
   size_t at_ = 0;
+  int depth_ = 0;
   Expression out_;
 };
 

@@ -102,6 +102,17 @@ void RequireBoundedWork(const Scenario& s, double control_period, int columns, Y
                             FormatDouble(s.max_control_updates) + "; raise outputs.max_control_updates to run it on purpose (outputs.trace_every: n keeps every n-th row)");
 }
 
+// initial.x3, initial.x4 given for a plant with fewer states (the ode section checks its own).
+void RequireStatesExist(const Scenario& s, int order, YamlSection& root) {
+  const std::pair<int, bool> given[] = {{3, s.x3.has_value()}, {4, s.x4.has_value()}};
+  for (const auto& [k, present] : given) {
+    if (!present || k <= order) continue;
+    YamlSection initial = root.Section("initial");
+    initial.Fail("x" + std::to_string(k), "the plant has order " + std::to_string(order) + ", so x" +
+                                              std::to_string(k) + " does not exist");
+  }
+}
+
 }  // namespace
 
 std::unique_ptr<Controller> MakeScenarioController(YamlSection& root, int plant_order) {
@@ -120,6 +131,7 @@ PreparedRun PrepareRun(const std::string& scenario_file, const std::vector<std::
   run.scenario = ParseScenario(root);
   const Scenario& s = run.scenario;
   const double control_period = s.engine == "ode" ? BuildOdePlant(&run, root) : BuildMujocoPlant(&run, root, cache);
+  RequireStatesExist(s, run.plant->order(), root);
 
   run.controller = MakeScenarioController(root, run.plant->order());
   run.controller_name = run.controller->name();

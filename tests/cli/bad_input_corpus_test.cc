@@ -33,6 +33,8 @@ const std::map<std::string, std::string>& Fixtures() {
       {"not_a_map", "- 1\n- 2\n"},
       {"syntax", "model: [unclosed\n"},
       {"minimal", "model: MODEL\nduration: 1\ncontroller: {name: pid, kp: 10}\n"},
+      {"bad_expression", "engine: ode\nduration: 1\node:\n  phi2: [\"sin(x1\", x2]\n  phi1: [0, 0]\n  theta: [1, 1]\n"
+                         "controller: {name: pid, kp: 1}\n"},
   };
   return fixtures;
 }
@@ -69,7 +71,7 @@ std::vector<Case> Corpus() {
       {"run {E3} --out {OUT} --set controller.lambda=x", 2, {"controller.lambda", "expected a number"}},
       {"run {E3} --out {OUT} --set controller.rho1=.nan", 2, {"controller.rho1"}},
       {"run {E3} --out {OUT} --set controller.c=[1,x]", 2, {"controller.c", "entry 1"}},
-      {"run {E3} --out {OUT} --set controller.phi2=5", 2, {"controller.phi2", "list of rows"}},
+      {"run {E3} --out {OUT} --set controller.phi2=5", 2, {"controller.phi2", "expected a list with one entry per parameter"}},
       {"run {MSD} --out {OUT} --set controller.kp=abc", 2, {"controller.kp", "expected a number"}},
       {"run {E3} --out {OUT} --set controller.gamma=.inf", 2, {"controller.gamma", "finite"}},
       // A finite but absurd Γ is accepted (it is symmetric and positive definite) and the run
@@ -99,7 +101,21 @@ std::vector<Case> Corpus() {
       {"run {E3} --out {OUT} --set duration=-1", 2, {"duration", "positive", "-1"}},
       {"run {E3} --out {OUT} --set duration=abc", 2, {"duration", "expected a number"}},
       {"run {E3} --out {OUT} --set initial.x1=.inf", 2, {"initial.x1", "finite"}},
-      {"run {E3} --out {OUT} --set initial.x3=1", 2, {"initial.x3", "unknown key"}},
+      {"run {E3} --out {OUT} --set initial.x3=1", 2, {"initial.x3", "the plant has order 2", "x3 does not exist"}},
+      {"run {E3} --out {OUT} --set initial.x5=1", 2, {"initial.x5", "unknown key"}},
+      {"run {N3} --out {OUT} --set initial.x4=1", 2, {"initial.x4", "order 3", "x4 does not exist"}},
+      // Regressors: the entry and the character of a bad expression, strict feedback, order.
+      {"run {F:bad_expression} --out {OUT}", 2, {"bad_expression.yaml:4:", "ode.phi2", "entry 1", "at character 7", "expected ')'"}},
+      {"run {N3} --out {OUT} --set 'controller.phi2=[sin(x1), x2, cosh(x]'", 2, {"controller.phi2", "entry 3", "at character 6"}},
+      {"run {N3} --out {OUT} --set 'controller.phi2=[sin(x1), x3, 0]'", 2, {"controller.phi2", "reads x3", "strict-feedback"}},
+      {"run {N3} --out {OUT} --set 'ode.phi1=[x2, 0, 0]'", 2, {"ode.phi1", "reads x2", "strict-feedback"}},
+      {"run {N3} --out {OUT} --set 'ode.phi2=[sin(x1), x2]'", 2, {"ode.phi2", "one entry (or matrix row) per parameter", "got 2"}},
+      {"run {N3} --out {OUT} --set 'controller.phi3=[0, x3]'", 2, {"controller.phi3", "must have 3 entries like phi1"}},
+      {"run {E3} --out {OUT} --set 'controller.phi3=[x3, x3]'", 2, {"controller.phi3", "the plant has order 2"}},
+      {"run {N3} --out {OUT} --set 'controller.phi2=[sine(x1), x2, 0]'", 2, {"controller.phi2", "unknown name 'sine'"}},
+      {"run {N3} --out {OUT} --set controller.input_gain=-1", 2, {"controller.input_gain", "positive", "-1"}},
+      {"run {N3} --out {OUT} --set ode.input_gain=0", 2, {"ode.input_gain", "positive"}},
+      {"run {E2} --out {OUT} --set ode.phi3=[0]", 2, {"controller", "phi3"}},
       {"run {E3} --out {OUT} --set control_period=0.0015", 2, {"control_period", "whole multiple"}},
       {"run {E3} --out {OUT} --set control_period=10", 2, {"control_period", "longer than the duration"}},
       {"run {E3} --out {OUT} --set physics.integrator=rk4", 2, {"physics.integrator", "did you mean 'RK4'"}},
@@ -170,6 +186,7 @@ class BadInputCorpusTest : public ::testing::Test {
         {"{E3}", SourcePath("scenarios/paper/e3_sappc.yaml")},
         {"{E2}", SourcePath("scenarios/paper/e2_sappc.yaml")},
         {"{MSD}", SourcePath("scenarios/msd_pd.yaml")},
+        {"{N3}", SourcePath("scenarios/higher_order/pendulum_lag_sappc.yaml")},
         {"{OUT}", (dir_ / ("out" + std::to_string(n))).string()},
     };
     for (const auto& [key, value] : names) {

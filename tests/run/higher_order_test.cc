@@ -68,7 +68,7 @@ INSTANTIATE_TEST_SUITE_P(Shipped, Theorem1HigherOrderTest,
                                            Start{"pendulum_lag_sappc", 0.8}, Start{"pendulum_lag_sappc", 2.0},
                                            Start{"flexible_joint_sappc", -0.8}, Start{"flexible_joint_sappc", 0.0},
                                            Start{"flexible_joint_sappc", 0.6}, Start{"flexible_joint_sappc", 1.2}),
-                         [](const auto& info) { return Name(info.param); });
+                         [](const auto& test_info) { return Name(test_info.param); });
 
 class Theorem3HigherOrderTest : public ::testing::TestWithParam<Start> {};
 
@@ -98,7 +98,7 @@ INSTANTIATE_TEST_SUITE_P(Shipped, Theorem3HigherOrderTest,
                                            Start{"flexible_joint_sappc", 0.0}, Start{"flexible_joint_sappc", 0.6},
                                            Start{"flexible_joint_sappc", 1.2}, Start{"flexible_joint_gppc", 0.0},
                                            Start{"flexible_joint_gppc", 0.6}),
-                         [](const auto& info) { return Name(info.param); });
+                         [](const auto& test_info) { return Name(test_info.param); });
 
 // Where Theorem 3 does not hold here, measured: the saturation decides. The baseline's
 // constant δ leaves the funnel from starts the proposed law handles (the paper's E2 claim, on

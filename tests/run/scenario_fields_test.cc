@@ -66,7 +66,7 @@ std::vector<BadValue> OdeCases() {
        "ode.phi2", "must have one entry (or matrix row) per parameter in theta (1), got 2"},
       {"ode.phi2=['x3']", [](Scenario* s) { s->ode->phi[1] = Regressor({Expression::Parse("x3")}); }, "ode.phi2",
        "entry 1 (\"x3\") reads x3, but phi2 may read x1 … x2 only (strict-feedback form)"},
-      {"ode.input_gain=0", [](Scenario* s) { s->ode->input_gain = 0; }, "ode.input_gain", "must be > 0 (got 0)"},
+      {"ode.input_gain=0", [](Scenario* s) { s->ode->input_gain = 0; }, "ode.input_gain", "must be a positive number (got 0)"},
       {"ode.theta=[]", [](Scenario* s) { s->ode->theta.clear(); }, "ode.theta", "needs at least one parameter"},
       {"ode.integrator=rk45", [](Scenario* s) { s->ode->integrator = "rk45"; }, "ode.integrator", "'rk45' is not one of dopri5, cvode"},
   };

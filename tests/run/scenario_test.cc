@@ -57,8 +57,8 @@ TEST_F(ScenarioFileTest, SetOverridesAnyKeyAndCreatesSections) {
 }
 
 TEST_F(ScenarioFileTest, ErrorsNameFileKeyAndLine) {
-  EXPECT_NE(ErrorOf("model: m.xml\nduration: 2\ninitial:\n  x3: 1\ncontroller: {name: pid}\n")
-                .find(":4: initial.x3: unknown key"),
+  EXPECT_NE(ErrorOf("model: m.xml\nduration: 2\ninitial:\n  x5: 1\ncontroller: {name: pid}\n")
+                .find(":4: initial.x5: unknown key"),
             std::string::npos);
   EXPECT_NE(ErrorOf("model: m.xml\nduration: -1\ncontroller: {name: pid}\n").find(":2: duration: must be a positive"),
             std::string::npos);

@@ -65,6 +65,12 @@ TEST(ExpressionTest, ErrorsNameTheCharacter) {
                               "log sqrt abs tanh sinh cosh atan)");
   EXPECT_EQ(ParseError("2*#"), "at character 3: expected a number, x1 … x9, a function or '(', found '#'");
   EXPECT_EQ(ParseError("  "), "at character 1: empty expression");
+  EXPECT_EQ(ParseError(std::string(300, '(') + "x1" + std::string(300, ')')), "at character 101: nested more than 100 levels deep");
+  EXPECT_EQ(ParseError(std::string(300, '-') + "x1"), "at character 101: nested more than 100 levels deep");
+  EXPECT_EQ(At(std::string(90, '(') + "x1" + std::string(90, ')'), {2}), 2);
+  std::string long_sum = "x1";
+  for (int k = 0; k < 150; ++k) long_sum += "+x1";
+  EXPECT_EQ(ParseError(long_sum), "at character 303: longer than 200 numbers, states and operations");
   EXPECT_EQ(ParseError("x0"), "at character 1: unknown name 'x0' (the states are x1 … x9; functions: sin cos tan exp "
                               "log sqrt abs tanh sinh cosh atan)");
 }
