@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <sstream>
 
@@ -41,9 +42,13 @@ TEST(PreparedRunTest, SameScenarioTwiceGivesByteIdenticalTraces) {
   EXPECT_EQ(traces[0], traces[1]);
 }
 
-TEST(PreparedRunTest, ResolvedScenarioReproducesTheRun) {
-  PreparedRun run = PrepareRun(SourcePath("scenarios/msd_pd.yaml"), {"duration=1", "initial.x1=0.1"});
-  const fs::path a = TempDir("resolved_a"), b = TempDir("resolved_b");
+// The MuJoCo MSD, and an n = 3 plant whose regressors are expressions (written back as text).
+class ResolvedScenarioTest : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ResolvedScenarioTest, ReproducesTheRun) {
+  PreparedRun run = PrepareRun(SourcePath(GetParam()), {"duration=1", "initial.x1=0.1"});
+  const std::string name = std::to_string(std::hash<std::string>()(GetParam()));
+  const fs::path a = TempDir("resolved_a" + name), b = TempDir("resolved_b" + name);
   PrepareOutputFolder(a.string(), false);
   ExecuteRun(run, a.string());
   PreparedRun again = PrepareRun((a / "scenario.resolved.yaml").string(), {});
@@ -53,6 +58,10 @@ TEST(PreparedRunTest, ResolvedScenarioReproducesTheRun) {
   EXPECT_EQ(Slurp(a / "scenario.resolved.yaml").substr(Slurp(a / "scenario.resolved.yaml").find('\n')),
             Slurp(b / "scenario.resolved.yaml").substr(Slurp(b / "scenario.resolved.yaml").find('\n')));
 }
+
+INSTANTIATE_TEST_SUITE_P(Shipped, ResolvedScenarioTest,
+                         ::testing::Values("scenarios/msd_pd.yaml", "scenarios/higher_order/pendulum_lag_sappc.yaml"),
+                         [](const auto& test_info) { return test_info.index == 0 ? std::string("Msd") : std::string("PendulumLag"); });
 
 TEST(PreparedRunTest, ControlPeriodMustBeAWholeNumberOfSteps) {
   EXPECT_NE(PrepareError({"control_period=0.0015"}).find("control_period: must be a whole multiple of the physics timestep"),
