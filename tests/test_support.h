@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -18,10 +19,21 @@
 #include <vector>
 
 #include "mujoco_error.h"
+#include "signals.h"
 
 namespace ppcbed::testing {
 
 inline std::string SourcePath(const std::string& relative) { return std::string(PPCBED_SOURCE_DIR) + "/" + relative; }
+
+// The paper's E3/E4 reference y_d = −0.4 cos(2πt) − 0.2.
+inline SignalSpec PaperReference() {
+  SignalSpec spec;
+  spec.type = "sinusoid";
+  spec.a = -0.4;
+  spec.omega = 2 * M_PI;
+  spec.b = -0.2;
+  return spec;
+}
 
 // A fresh folder under the temp directory, unique to this test process.
 inline std::filesystem::path TempOut(const std::string& name) {

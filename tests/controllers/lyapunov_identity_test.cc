@@ -26,6 +26,7 @@
 #include "ppc/decay_envelope.h"
 #include "ppc/funnel_math.h"
 #include "ppc/ppc_backstepping.h"
+#include "test_support.h"
 
 namespace ppcbed::ppc {
 namespace {
@@ -80,17 +81,9 @@ PpcParams Params(const IdentityCase& tc) {
 class Harness {
  public:
   explicit Harness(const IdentityCase& tc)
-      : tc_(tc), p_(Params(tc)), controller_(p_, tc.n), theta_(0.6, -0.4), reference_(Reference()) {
+      : tc_(tc), p_(Params(tc)), controller_(p_, tc.n), theta_(0.6, -0.4), reference_(testing::PaperReference()) {
     const auto names = controller_.signals().names();
     for (size_t i = 0; i < names.size(); ++i) slot_[names[i]] = static_cast<int>(i);
-  }
-  static SignalSpec Reference() {
-    SignalSpec spec;
-    spec.type = "sinusoid";
-    spec.a = -0.4;
-    spec.omega = 2 * M_PI;
-    spec.b = -0.2;
-    return spec;
   }
   ControlOutput Evaluate(double t, const Eigen::VectorXd& x, const Eigen::VectorXd& s) const {
     ControlContext c;

@@ -8,6 +8,7 @@
 #include "config_error.h"
 #include "ppc/funnel_math.h"
 #include "simulation.h"
+#include "test_support.h"
 
 namespace ppcbed::ppc {
 namespace {
@@ -30,15 +31,7 @@ PpcParams MsdParams(DecayLaw decay) {
   return p;
 }
 
-// The paper's E3/E4 reference y_d = −0.4 cos(2πt) − 0.2.
-SignalSpec PaperReference() {
-  SignalSpec spec;
-  spec.type = "sinusoid";
-  spec.a = -0.4;
-  spec.omega = 2 * M_PI;
-  spec.b = -0.2;
-  return spec;
-}
+using testing::PaperReference;
 
 std::string ConstructorError(const PpcParams& p, int order = 2) {
   try {

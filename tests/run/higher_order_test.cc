@@ -9,23 +9,17 @@
 
 #include "prepared_run.h"
 #include "test_support.h"
-#include "trace_capture.h"
+#include "captured_run.h"
 
 namespace ppcbed {
 namespace {
 
 using testing::SourcePath;
 
-struct Outcome {
-  RunMetrics metrics;
-  testing::TraceCapture trace;
-};
+using Outcome = testing::CapturedRun;
 
 Outcome RunScenario(const std::string& scenario, std::vector<std::string> sets) {
-  PreparedRun run = PrepareRun(SourcePath("scenarios/higher_order/" + scenario + ".yaml"), sets);
-  Outcome outcome;
-  outcome.metrics = Simulate(*run.plant, *run.controller, run.options, &outcome.trace);
-  return outcome;
+  return testing::RunCaptured(SourcePath("scenarios/higher_order/" + scenario + ".yaml"), sets);
 }
 
 double ThetaHatNorm(const testing::TraceCapture& t, const std::vector<double>& row) {

@@ -8,7 +8,7 @@
 #include "ppc/funnel_math.h"
 #include "prepared_run.h"
 #include "test_support.h"
-#include "trace_capture.h"
+#include "captured_run.h"
 
 namespace ppcbed {
 namespace {
@@ -16,16 +16,10 @@ namespace {
 using testing::SourcePath;
 
 
-struct Outcome {
-  RunMetrics metrics;
-  testing::TraceCapture trace;
-};
+using Outcome = testing::CapturedRun;
 
 Outcome RunScenario(const std::string& scenario, const std::vector<std::string>& sets = {}) {
-  PreparedRun run = PrepareRun(SourcePath("scenarios/paper/" + scenario + ".yaml"), sets);
-  Outcome outcome;
-  outcome.metrics = Simulate(*run.plant, *run.controller, run.options, &outcome.trace);
-  return outcome;
+  return testing::RunCaptured(SourcePath("scenarios/paper/" + scenario + ".yaml"), sets);
 }
 
 // (scenario, engine): Theorems 2 and 3 on MuJoCo and on the reference engine, sampled and
