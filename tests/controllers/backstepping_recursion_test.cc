@@ -77,7 +77,8 @@ double Richardson(const std::function<double(double)>& f, double h) {
 class RecursionPartialsTest : public ::testing::TestWithParam<std::tuple<int, bool>> {};
 
 TEST_P(RecursionPartialsTest, AutomaticDifferentiationMatchesRichardsonDifferences) {
-  const auto [n, damping] = GetParam();
+  const int n = std::get<0>(GetParam());
+  const bool damping = std::get<1>(GetParam());
   const BacksteppingRecursion rec(Design(n, damping));
   const int r = rec.parameters();
   std::mt19937 rng(100 + n);

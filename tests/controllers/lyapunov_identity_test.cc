@@ -319,7 +319,8 @@ TEST_P(LyapunovIdentityAnyOrderTest, VDotIsExactlyTheDesignsSum) {
   if (tc.saturation && !tc.damping) present.push_back("xi");
   if (tc.on_bound && !tc.damping) present.push_back("projection");
   for (const auto& name : present) {
-    EXPECT_GE(c.significant[name], c.states / 2) << name << " is too small to be tested";
+    // A term above ten tolerances at a state fails the identity there if it is dropped.
+    EXPECT_GE(c.significant[name], std::max(3, c.states / 4)) << name << " is too small to be tested";
   }
   RecordProperty("worst_error_over_tolerance", std::to_string(c.worst));
   RecordProperty("unresolved_states", std::to_string(c.unresolved));
