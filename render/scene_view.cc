@@ -6,6 +6,7 @@
 #include <cmath>
 #include <vector>
 
+#include "reference_marker.h"
 #include "render_error.h"
 
 namespace ppcbed {
@@ -37,6 +38,7 @@ SceneView::SceneView(const mjModel& model, const std::string& model_label, const
     throw RenderError(model_label + ": plant.joint '" + binding.joint + "' is not a joint of the model (joints: " +
                       Names(*model_, mjOBJ_JOINT, model_->njnt) + ")");
   }
+  joint_ = joint;
   qpos_ = model_->jnt_qposadr[joint];
   qvel_ = model_->jnt_dofadr[joint];
   if (!binding.reference_body.empty()) {
@@ -103,7 +105,7 @@ void SceneView::DrawScene(const mjrRect& viewport, const VideoSample& sample, co
   data_->time = sample.t;
   data_->qpos[qpos_] = sample.x1;
   data_->qvel[qvel_] = sample.x2;
-  if (mocap_ >= 0 && std::isfinite(sample.yd)) data_->mocap_pos[3 * mocap_] = sample.yd;
+  if (std::isfinite(sample.yd)) PlaceReferenceMarker(model_.get(), data_.get(), joint_, mocap_, sample.yd);
   mj_fwdPosition(model_.get(), data_.get());  // kinematics, tendons (the drawn spring); no dynamics
   PlaceCamera(viewport);
   mjv_updateScene(model_.get(), data_.get(), &option_, nullptr, &camera_state_, mjCAT_ALL, &scene_);

@@ -53,7 +53,7 @@ class SceneView {
   ModelPtr model_;
   DataPtr data_;
   int canvas_height_;
-  int qpos_ = -1, qvel_ = -1, mocap_ = -1, camera_ = -1;
+  int joint_ = -1, qpos_ = -1, qvel_ = -1, mocap_ = -1, camera_ = -1;
   bool shadows_;
   mjvScene scene_;
   mjvCamera camera_state_;

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "mujoco_error.h"
+#include "reference_marker.h"
 
 namespace ppcbed {
 namespace {
@@ -43,6 +44,7 @@ MujocoPlant::MujocoPlant(const mjModel* model, const std::string& model_label,
     throw std::invalid_argument("model " + model_label + " has " + std::to_string(model->nv) +
                                 " degrees of freedom; this plant binds one joint and needs exactly one (nv = 1)");
   }
+  joint_ = joint;
   qpos_adr_ = model->jnt_qposadr[joint];
   dof_ = model->jnt_dofadr[joint];
 
@@ -87,6 +89,10 @@ MujocoPlant::MujocoPlant(const mjModel* model, const std::string& model_label,
   }
 }
 
+void MujocoPlant::PlaceReference(double t) {
+  PlaceReferenceMarker(model_, data_.get(), joint_, mocap_, reference_.Value(t));
+}
+
 void MujocoPlant::Reset(const Eigen::VectorXd& x0) {
   if (x0.size() != 2) throw std::invalid_argument("MuJoCo plant needs 2 initial states (x1, x2)");
   mjData* d = data_.get();
@@ -94,7 +100,7 @@ void MujocoPlant::Reset(const Eigen::VectorXd& x0) {
   d->qpos[qpos_adr_] = x0[0];
   d->qvel[dof_] = x0[1];
   d->qfrc_applied[dof_] = disturbance_.Value(0.0);
-  if (mocap_ >= 0) d->mocap_pos[3 * mocap_] = reference_.Value(0.0);
+  PlaceReference(0.0);
   for (int i = 0; i < mjNWARNING; ++i) warning_counts_[i] = 0;
   fault_.reset();
   warnings_.clear();
@@ -113,7 +119,7 @@ void MujocoPlant::Advance(double t0, double v) {
     // Physics time from the step index, not from MuJoCo's accumulated d->time.
     const double t = t0 + j * model_->opt.timestep;
     d->qfrc_applied[dof_] = disturbance_.Value(t);
-    if (mocap_ >= 0) d->mocap_pos[3 * mocap_] = reference_.Value(t);
+    PlaceReference(t);
     mj_step(model_, d);
     if (!recorder.warnings().empty()) {
       for (const auto& w : recorder.warnings()) warnings_.push_back("t=" + Num(t) + ": " + w);

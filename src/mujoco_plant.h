@@ -1,6 +1,8 @@
-// Plant adapter over a MuJoCo model of a 1-DoF mass-spring-damper (models/msd.xml):
-// x1 = qpos of the named slide/hinge joint, x2 = its qvel; u = force of the named motor
-// actuator, saturated by the model's ctrlrange; d(t) added to qfrc_applied of the joint's DoF.
+// Plant adapter over a 1-DoF MuJoCo model (models/msd.xml, models/pendulum.xml):
+// x1 = qpos of the named slide/hinge joint, x2 = its qvel; u = force (torque) of the named
+// motor actuator, saturated by the model's ctrlrange; d(t) added to qfrc_applied of the
+// joint's DoF. The reference marker (a mocap body) follows y_d along a slide, or turns to it
+// about a hinge.
 #pragma once
 
 #include <string>
@@ -42,6 +44,7 @@ class MujocoPlant final : public Plant {
 
  private:
   void ReadState();
+  void PlaceReference(double t);
   void CheckWarnings(double t);
 
   const mjModel* model_;
@@ -49,6 +52,7 @@ class MujocoPlant final : public Plant {
   Signal disturbance_;
   Signal reference_;
   int steps_per_control_;
+  int joint_ = -1;
   int qpos_adr_ = -1;
   int dof_ = -1;
   int actuator_ = -1;

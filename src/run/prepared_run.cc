@@ -64,6 +64,13 @@ double BuildMujocoPlant(PreparedRun* run, YamlSection& root, ModelCache* cache) 
                                        s.plant.actuator + "' saturates at " + FormatDouble(plant->input_limit()) +
                                        " N (its ctrlrange); the model is the source of truth");
   }
+  // One source of truth: the ode twin of a MuJoCo scenario must saturate where the model does.
+  if (s.ode && s.ode->input_limit != plant->input_limit()) {
+    YamlSection ode = root.Section("ode");
+    ode.Fail("input_limit", "is " + FormatDouble(s.ode->input_limit) + " but the model's actuator '" +
+                                s.plant.actuator + "' saturates at " + FormatDouble(plant->input_limit()) +
+                                " (its ctrlrange): the ode twin must saturate where the model does");
+  }
   root.Section("plant").Double("input_limit", plant->input_limit());
   run->plant = std::move(plant);
   return control_period;

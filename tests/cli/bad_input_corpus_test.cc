@@ -123,6 +123,7 @@ std::vector<Case> Corpus() {
       {"run {E3} --out {OUT} --set engine=sim", 2, {"engine", "mujoco, ode"}},
       {"run {E3} --out {OUT} --set model=nonexistent.xml", 2, {"model"}},
       {"run {E3} --out {OUT} --set plant.input_limit=5", 2, {"plant.input_limit", "ctrlrange"}},
+      {"run {E3} --out {OUT} --set ode.input_limit=25", 2, {"ode.input_limit", "is 25", "saturates at 20"}},
       {"run {E3} --out {OUT} --set plant.joint=hinge", 2, {"plant"}},
       {"run {E3} --out {OUT} --set reference.type=square", 2, {"reference.type", "none, constant, sinusoid"}},
       {"run {E3} --out {OUT} --set reference.a=.inf", 2, {"reference.a", "finite"}},

@@ -20,7 +20,8 @@ using testing::SourcePath;
 
 
 testing::TraceCapture RunColumns(const std::string& scenario, const std::vector<std::string>& sets) {
-  PreparedRun run = PrepareRun(SourcePath("scenarios/paper/" + scenario + ".yaml"), sets);
+  const std::string path = scenario.find('/') == std::string::npos ? "scenarios/paper/" + scenario : "scenarios/" + scenario;
+  PreparedRun run = PrepareRun(SourcePath(path + ".yaml"), sets);
   testing::TraceCapture sink;
   const RunMetrics m = SimulatePrepared(run, &sink);
   EXPECT_EQ(m.status, RunStatus::kOk) << scenario << ": " << m.reason;
@@ -84,6 +85,39 @@ TEST(ContinuousLoopTest, StiffEdgeNeedsCvode) {
 }
 
 INSTANTIATE_TEST_SUITE_P(PaperMsd, CrossEngineTest, ::testing::Values("e3_sappc", "e3_gppc", "e4_sappc", "e4_gppc"));
+
+// The pendulum has no disturbance, so MuJoCo's RK4 keeps its fourth order and its error is
+// err(dt) = (16/15)·|x(dt) − x(dt/2)|·(1 + O(λ·dt)); the reference engine runs at 1e-14 here,
+// so that its own error is negligible. Checked two-sided within κ = 25·dt as above, for x1, x2
+// and u. Measured ratios |Δ|/estimate at dt = 2 ms: 0.996 to 1.001 (at 1 ms the RK4 error,
+// ~2e-13 rad, is within a few per cent of the rounding 3000 steps accumulate).
+class PendulumCrossEngineTest : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(PendulumCrossEngineTest, MujocoAndReferenceOdeAgreeWithinRk4sErrorEstimate) {
+  const std::string scenario = GetParam();
+  // At 2 ms, so that the RK4 error (~3e-12 rad) stands well above the rounding that 1500 steps
+  // accumulate (~1e-15).
+  const std::vector<std::string> base = {"duration=3", "control_period=0.002"};
+  auto with = [&](std::vector<std::string> more) {
+    more.insert(more.begin(), base.begin(), base.end());
+    return more;
+  };
+  const testing::TraceCapture mujoco = RunColumns(scenario, with({"physics.timestep=0.002"}));
+  const testing::TraceCapture mujoco_half = RunColumns(scenario, with({"physics.timestep=0.001"}));
+  const testing::TraceCapture ode = RunColumns(scenario, with({"engine=ode", "ode.abs_tol=1e-14", "ode.rel_tol=1e-14"}));
+  const double kappa = 25 * 0.002;
+  for (const std::string column : {"x1", "x2", "u"}) {
+    const double estimate = 16.0 / 15.0 * MaxAbsDifference(mujoco.Values(column), mujoco_half.Values(column));
+    const double between = MaxAbsDifference(mujoco.Values(column), ode.Values(column));
+    EXPECT_LE(between, estimate * (1 + kappa)) << scenario << " " << column;
+    EXPECT_GE(between, estimate * (1 - kappa)) << scenario << " " << column;
+    RecordProperty("ratio_" + column, FormatDouble(between / estimate));
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Pendulum, PendulumCrossEngineTest,
+                         ::testing::Values("pendulum/swing_sappc", "pendulum/swing_gppc"),
+                         [](const auto& test_info) { return test_info.index == 0 ? std::string("Sappc") : std::string("Gppc"); });
 
 }  // namespace
 }  // namespace ppcbed

@@ -1,0 +1,30 @@
+# Pendulum (models/pendulum.xml), a feasible swing: y_d = 0.5 sin(1.5 t) rad stays inside the
+# 0.674 rad that |u| <= 6 N m can hold against gravity. n = 2 with a nonlinear regressor:
+#   x1' = x2,   x2' = 2 u + θ1 sin(x1) + θ2 x2,   θ = [-mgl/I, -b/I] = [-19.2276, -0.2] (unknown)
+# The controller knows φ2 = [sin x1, x2], the input gain 1/I = 2 and θM = 25, never θ.
+# Controller: gppc ([zhao2021]: constant δ = 1, with the compensator ξ), Table II. Readings:
+# nonlinear_damping off, adaptation_term projected.
+model: ../../models/pendulum.xml
+plant: {joint: hinge, actuator: motor, reference_body: reference}
+ode:                                   # the same plant for the reference engine (engine=ode)
+  theta: [-19.2276, -0.2]
+  phi1: ["0", "0"]
+  phi2: ["sin(x1)", "x2"]
+  input_gain: 2
+  input_limit: 6
+initial: {x1: 0.3, x2: 0.0}
+duration: 8.0
+reference: {type: sinusoid, a: 0.5, omega: 1.5, phi: -1.5707963267948966, b: 0}
+controller:
+  name: gppc
+  c: [3, 5]
+  gamma: 1
+  psi_inf: 0.02
+  lambda: 10
+  theta_max: 25
+  phi1: ["0", "0"]
+  phi2: ["sin(x1)", "x2"]
+  input_gain: 2
+  delta: 1
+outputs:
+  settling_band: 0.02                  # = Psi_inf [rad]
