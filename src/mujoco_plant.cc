@@ -1,5 +1,6 @@
 #include "mujoco_plant.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -66,14 +67,25 @@ MujocoPlant::MujocoPlant(const mjModel* model, const std::string& model_label,
     throw std::invalid_argument("actuator '" + binding.actuator + "' needs a symmetric ctrlrange -ū ū (got " +
                                 Num(lo) + " " + Num(hi) + ")");
   }
-  const bool motor = model->actuator_gaintype[a] == mjGAIN_FIXED && model->actuator_gainprm[a * mjNGAIN] == 1.0 &&
-                     model->actuator_biastype[a] == mjBIAS_NONE && model->actuator_gear[6 * a] == 1.0 &&
-                     model->actuator_dyntype[a] == mjDYN_NONE;
-  if (!motor) {
+  const bool unit_gain = model->actuator_gaintype[a] == mjGAIN_FIXED && model->actuator_gainprm[a * mjNGAIN] == 1.0 &&
+                         model->actuator_biastype[a] == mjBIAS_NONE && model->actuator_gear[6 * a] == 1.0;
+  const int dynamics = model->actuator_dyntype[a];
+  if (!unit_gain || (dynamics != mjDYN_NONE && dynamics != mjDYN_FILTER)) {
     throw std::invalid_argument("actuator '" + binding.actuator +
-                                "' must be a <motor> with gear 1 (unit input gain, force = ctrl)");
+                                "' must be a <motor> with gear 1 (unit input gain, force = ctrl) or a <general "
+                                "dyntype=\"filter\"> with gain 1 and gear 1 (a first-order actuator, x3 = its activation)");
   }
   u_max_ = hi;
+  if (dynamics == mjDYN_FILTER) {
+    // Activations belong to the last na actuators (MuJoCo 2.2 has no actuator_actadr).
+    act_ = a - (model->nu - model->na);
+    order_ = 3;
+    if (model->actuator_forcelimited[a]) {
+      throw std::invalid_argument("actuator '" + binding.actuator + "' has a forcerange: with a filter the force is "
+                                  "x3, and ū must limit the command (its ctrlrange) only");
+    }
+    x_ = Eigen::VectorXd::Zero(3);
+  }
   if (model->actuator_forcelimited[a]) {
     const double f_lo = model->actuator_forcerange[2 * a], f_hi = model->actuator_forcerange[2 * a + 1];
     if (!(f_hi > 0) || f_lo != -f_hi) {  // ū is one number: an asymmetric limit would apply more than it
@@ -94,11 +106,15 @@ void MujocoPlant::PlaceReference(double t) {
 }
 
 void MujocoPlant::Reset(const Eigen::VectorXd& x0) {
-  if (x0.size() != 2) throw std::invalid_argument("MuJoCo plant needs 2 initial states (x1, x2)");
+  if (x0.size() != order_) {
+    throw std::invalid_argument("MuJoCo plant needs " + std::to_string(order_) + " initial states (got " +
+                                std::to_string(x0.size()) + ")");
+  }
   mjData* d = data_.get();
   mj_resetData(model_, d);
   d->qpos[qpos_adr_] = x0[0];
   d->qvel[dof_] = x0[1];
+  if (act_ >= 0) d->act[act_] = x0[2];
   d->qfrc_applied[dof_] = disturbance_.Value(0.0);
   PlaceReference(0.0);
   for (int i = 0; i < mjNWARNING; ++i) warning_counts_[i] = 0;
@@ -145,8 +161,13 @@ void MujocoPlant::CheckWarnings(double t) {
 void MujocoPlant::ReadState() {
   x_[0] = data_->qpos[qpos_adr_];
   x_[1] = data_->qvel[dof_];
+  if (act_ >= 0) x_[2] = data_->act[act_];
 }
 
-double MujocoPlant::applied_input() const { return data_->actuator_force[actuator_]; }
+// A motor applies its force; a filter's input is the command MuJoCo clamps to ctrlrange.
+double MujocoPlant::applied_input() const {
+  if (act_ < 0) return data_->actuator_force[actuator_];
+  return std::clamp(data_->ctrl[actuator_], -u_max_, u_max_);
+}
 
 }  // namespace ppcbed

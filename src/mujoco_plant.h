@@ -1,7 +1,8 @@
-// Plant adapter over a 1-DoF MuJoCo model (models/msd.xml, models/pendulum.xml):
-// x1 = qpos of the named slide/hinge joint, x2 = its qvel; u = force (torque) of the named
-// motor actuator, saturated by the model's ctrlrange; d(t) added to qfrc_applied of the
-// joint's DoF. The reference marker (a mocap body) follows y_d along a slide, or turns to it
+// Plant adapter over a 1-DoF MuJoCo model (models/msd.xml, pendulum.xml, msd_lag.xml):
+// x1 = qpos of the named slide/hinge joint, x2 = its qvel, and for a first-order actuator
+// (<general dyntype="filter">) x3 = its activation; u = the named actuator's input, saturated
+// by the model's ctrlrange (a motor's force, or the command a filter follows); d(t) added to
+// qfrc_applied of the joint's DoF. The reference marker (a mocap body) follows y_d along a slide, or turns to it
 // about a hinge.
 #pragma once
 
@@ -28,7 +29,7 @@ class MujocoPlant final : public Plant {
   MujocoPlant(const mjModel* model, const std::string& model_label, const MujocoPlantBinding& binding,
               const SignalSpec& disturbance, const SignalSpec& reference, int steps_per_control);
 
-  int order() const override { return 2; }
+  int order() const override { return order_; }
   double input_limit() const override { return u_max_; }
   void Reset(const Eigen::VectorXd& x0) override;
   void Advance(double t0, double v) override;
@@ -53,6 +54,8 @@ class MujocoPlant final : public Plant {
   Signal reference_;
   int steps_per_control_;
   int joint_ = -1;
+  int order_ = 2;
+  int act_ = -1;  // index in mjData::act of a filter actuator's activation (x3)
   int qpos_adr_ = -1;
   int dof_ = -1;
   int actuator_ = -1;

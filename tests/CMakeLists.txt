@@ -16,6 +16,7 @@ ppcbed_test(core_tests
   src/mujoco_error_test.cc
   src/mujoco_plant_test.cc
   src/pendulum_model_test.cc
+  src/msd_lag_model_test.cc
   src/signals_test.cc
   src/simulation_test.cc
   src/yaml_section_test.cc
@@ -33,6 +34,7 @@ ppcbed_test(run_tests
   run/paper_claims_test.cc
   run/higher_order_test.cc
   run/pendulum_scenarios_test.cc
+  run/msd_lag_scenarios_test.cc
 )
 ppcbed_test(controllers_tests
   controllers/saturated_pid_test.cc

@@ -9,6 +9,8 @@
 // Measured ratios |Δ|/estimate: 0.993 to 1.005.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "prepared_run.h"
 #include "test_support.h"
 #include "trace_capture.h"
@@ -86,14 +88,15 @@ TEST(ContinuousLoopTest, StiffEdgeNeedsCvode) {
 
 INSTANTIATE_TEST_SUITE_P(PaperMsd, CrossEngineTest, ::testing::Values("e3_sappc", "e3_gppc", "e4_sappc", "e4_gppc"));
 
-// The pendulum has no disturbance, so MuJoCo's RK4 keeps its fourth order and its error is
-// err(dt) = (16/15)·|x(dt) − x(dt/2)|·(1 + O(λ·dt)); the reference engine runs at 1e-14 here,
-// so that its own error is negligible. Checked two-sided within κ = 25·dt as above, for x1, x2
-// and u. Measured ratios |Δ|/estimate at dt = 2 ms: 0.996 to 1.001 (at 1 ms the RK4 error,
-// ~2e-13 rad, is within a few per cent of the rounding 3000 steps accumulate).
-class PendulumCrossEngineTest : public ::testing::TestWithParam<std::string> {};
+// Without a disturbance (the pendulum, the MSD behind its first-order actuator) MuJoCo's RK4
+// keeps its fourth order and its error is err(dt) = (16/15)·|x(dt) − x(dt/2)|·(1 + O(λ·dt));
+// the reference engine runs at 1e-14 here, so that its own error is negligible. Checked
+// two-sided within κ = 25·dt as above, for x1, x2, u and (msd_lag) x3, the activation.
+// Measured ratios |Δ|/estimate at dt = 2 ms: 0.996 to 1.001 (at 1 ms the RK4 error, ~2e-13 rad
+// on the pendulum, is within a few per cent of the rounding 3000 steps accumulate).
+class UndisturbedCrossEngineTest : public ::testing::TestWithParam<std::string> {};
 
-TEST_P(PendulumCrossEngineTest, MujocoAndReferenceOdeAgreeWithinRk4sErrorEstimate) {
+TEST_P(UndisturbedCrossEngineTest, MujocoAndReferenceOdeAgreeWithinRk4sErrorEstimate) {
   const std::string scenario = GetParam();
   // At 2 ms, so that the RK4 error (~3e-12 rad) stands well above the rounding that 1500 steps
   // accumulate (~1e-15).
@@ -106,7 +109,9 @@ TEST_P(PendulumCrossEngineTest, MujocoAndReferenceOdeAgreeWithinRk4sErrorEstimat
   const testing::TraceCapture mujoco_half = RunColumns(scenario, with({"physics.timestep=0.001"}));
   const testing::TraceCapture ode = RunColumns(scenario, with({"engine=ode", "ode.abs_tol=1e-14", "ode.rel_tol=1e-14"}));
   const double kappa = 25 * 0.002;
-  for (const std::string column : {"x1", "x2", "u"}) {
+  std::vector<std::string> columns = {"x1", "x2", "u"};
+  if (std::find(mujoco.columns.begin(), mujoco.columns.end(), "x3") != mujoco.columns.end()) columns.push_back("x3");
+  for (const std::string& column : columns) {
     const double estimate = 16.0 / 15.0 * MaxAbsDifference(mujoco.Values(column), mujoco_half.Values(column));
     const double between = MaxAbsDifference(mujoco.Values(column), ode.Values(column));
     EXPECT_LE(between, estimate * (1 + kappa)) << scenario << " " << column;
@@ -115,9 +120,13 @@ TEST_P(PendulumCrossEngineTest, MujocoAndReferenceOdeAgreeWithinRk4sErrorEstimat
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Pendulum, PendulumCrossEngineTest,
-                         ::testing::Values("pendulum/swing_sappc", "pendulum/swing_gppc"),
-                         [](const auto& test_info) { return test_info.index == 0 ? std::string("Sappc") : std::string("Gppc"); });
+INSTANTIATE_TEST_SUITE_P(Models, UndisturbedCrossEngineTest,
+                         ::testing::Values("pendulum/swing_sappc", "pendulum/swing_gppc", "msd_lag/e3_sappc"),
+                         [](const auto& test_info) {
+                           std::string name = test_info.param;
+                           std::replace(name.begin(), name.end(), '/', '_');
+                           return name;
+                         });
 
 }  // namespace
 }  // namespace ppcbed
