@@ -17,6 +17,7 @@ ppcbed_test(core_tests
   src/mujoco_plant_test.cc
   src/pendulum_model_test.cc
   src/msd_lag_model_test.cc
+  src/msd_friction_model_test.cc
   src/signals_test.cc
   src/simulation_test.cc
   src/yaml_section_test.cc
@@ -35,6 +36,7 @@ ppcbed_test(run_tests
   run/higher_order_test.cc
   run/pendulum_scenarios_test.cc
   run/msd_lag_scenarios_test.cc
+  run/msd_friction_scenarios_test.cc
 )
 ppcbed_test(controllers_tests
   controllers/saturated_pid_test.cc
