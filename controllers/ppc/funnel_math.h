@@ -36,10 +36,6 @@ T PerformanceI(const T& w, double a) {
   if (Value(gap) > 0) return std::sqrt(a) * w / sqrt(gap);
   return T(Value(w) > 0 ? INFINITY : -INFINITY);
 }
-inline double PerformanceIPrime(double w, double a) {
-  const double gap = 1.0 - w * w;
-  return gap > 0 ? std::sqrt(a) / (gap * std::sqrt(gap)) : INFINITY;
-}
 inline double S(double zeta) { return zeta / (1.0 - zeta * zeta); }
 inline double SInverse(double s) { return 2.0 * s / (1.0 + std::sqrt(1.0 + 4.0 * s * s)); }
 inline double Mu(double zeta) {

@@ -1,6 +1,5 @@
 #include "scenario.h"
 
-#include "matrix_rows.h"
 #include "scenario_checker.h"
 #include "scenario_fields.h"
 #include "scenario_reader.h"

@@ -16,7 +16,6 @@ TEST(FunnelMathTest, IIsStrictlyIncreasingAndInvertsEta) {
   for (double w = -0.999; w < 0.999; w += 0.001) {
     const double value = PerformanceI(w, kA);
     EXPECT_GT(value, previous) << "w = " << w;
-    EXPECT_GT(PerformanceIPrime(w, kA), 0.0);
     previous = value;
   }
   EXPECT_EQ(PerformanceI(1.0, kA), INFINITY) << "P(0) = I(Ψ(0) = 1) = ∞";
