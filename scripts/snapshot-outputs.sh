@@ -31,6 +31,10 @@ scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
 for scenario in "$root"/scenarios/*.yaml "$root"/scenarios/*/*.yaml; do
   name=$(basename "$scenario" .yaml)
+  folder=$(basename "$(dirname "$scenario")")
+  # The paper's and the top-level names stay as they were (old snapshots compare); other
+  # folders prefix theirs (msd_lag/e3_sappc and paper/e3_sappc would collide).
+  case "$folder" in scenarios|paper) ;; *) name="${folder}_$name" ;; esac
   "$ppcbed" run "$scenario" --out "$scratch/$name" > /dev/null || true
   keep "$scratch/$name" "$name"
   for engine in ode ode-continuous; do
