@@ -95,6 +95,19 @@ TEST_F(MsdModelTest, ConstantForceGivesTheStaticDeflection) {
   EXPECT_NEAR(plant.state()[1], 0.0, 1e-9);
 }
 
+// A gear g ≠ 1 scales what the joint feels: the static deflection is g·F/k, while u, the
+// actuator's own force, stays F (the input gain g/m is the scenario's controller.input_gain).
+TEST_F(MsdModelTest, GearIsAnInputGain) {
+  model_->actuator_gear[0] = 2.0;
+  MujocoPlant plant = MakePlant(None(), 1000);
+  plant.Reset(Eigen::Vector2d::Zero());
+  for (int s = 0; s < 30; ++s) plant.Advance(s, 3.0);
+  EXPECT_NEAR(plant.state()[0], 2.0 * 3.0 / kStiffness, 1e-9);
+  EXPECT_EQ(plant.applied_input(), 3.0);
+  model_->actuator_gear[0] = -1.0;
+  EXPECT_THROW(MakePlant(), std::invalid_argument);
+}
+
 TEST_F(MsdModelTest, SaturationClampsTheAppliedForceExactly) {
   MujocoPlant plant = MakePlant();
   plant.Reset(Eigen::Vector2d::Zero());
@@ -183,9 +196,14 @@ TEST(MujocoPlantBindingTest, RejectsModelsThatDoNotCarryTheSaturation) {
   EXPECT_NE(BindingError(ModelWithActuator(R"(<motor name="a" joint="j" ctrllimited="true" ctrlrange="-5 10"/>)").get(),
                          binding).find("symmetric"),
             std::string::npos);
-  EXPECT_NE(BindingError(ModelWithActuator(R"(<motor name="a" joint="j" gear="2" ctrllimited="true" ctrlrange="-5 5"/>)").get(),
-                         binding).find("gear 1"),
+  EXPECT_EQ(BindingError(ModelWithActuator(R"(<motor name="a" joint="j" gear="2" ctrllimited="true" ctrlrange="-5 5"/>)").get(),
+                         binding), "") << "a gear is an input gain";
+  EXPECT_NE(BindingError(ModelWithActuator(R"(<motor name="a" joint="j" gear="-1" ctrllimited="true" ctrlrange="-5 5"/>)").get(),
+                         binding).find("positive gear"),
             std::string::npos);
+  EXPECT_NE(BindingError(ModelWithActuator(R"(<position name="a" joint="j" kp="10" ctrllimited="true" ctrlrange="-5 5"/>)").get(),
+                         binding).find("positive gear"),
+            std::string::npos) << "a position servo has a bias: not u";
   const ModelPtr good = ModelWithActuator(R"(<motor name="a" joint="j" ctrllimited="true" ctrlrange="-5 5"/>)");
   EXPECT_EQ(BindingError(good.get(), binding), "");
   EXPECT_NE(BindingError(good.get(), {"nope", "a", ""}).find("no joint named 'nope'"), std::string::npos);
