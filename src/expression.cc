@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdlib>
 #include <map>
 
@@ -117,6 +118,7 @@ class ExpressionParser {
     char* end = nullptr;
     const double value = std::strtod(begin, &end);
     if (end == begin) Fail("malformed number");
+    if (!std::isfinite(value)) Fail("number out of range");
     at_ += static_cast<size_t>(end - begin);
     return Add(Op::kConstant, -1, -1, value);
   }

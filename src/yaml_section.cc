@@ -312,6 +312,7 @@ ppcbed::Regressor YamlSection::Regressor(const std::string& key) {
     if (!entry.IsScalar()) Fail(key, "entry " + std::to_string(j + 1) + " is not an expression or a number");
     double number = 0;
     if (ParseDouble(entry, &number)) {
+      if (!std::isfinite(number)) Fail(key, "entry " + std::to_string(j + 1) + " must be finite (got " + entry.Scalar() + ")");
       entries.push_back(Expression::Constant(number));
       continue;
     }

@@ -114,6 +114,8 @@ std::vector<Case> Corpus() {
       {"run {E3} --out {OUT} --set 'controller.phi3=[x3, x3]'", 2, {"controller.phi3", "the plant has order 2"}},
       {"run {N3} --out {OUT} --set 'controller.phi2=[sine(x1), x2, 0]'", 2, {"controller.phi2", "unknown name 'sine'"}},
       {"run {N3} --out {OUT} --set controller.input_gain=-1", 2, {"controller.input_gain", "positive", "-1"}},
+      {"run {N3} --out {OUT} --set 'controller.phi2=[.inf, x2, 0]'", 2, {"controller.phi2", "entry 1 must be finite"}},
+      {"run {N3} --out {OUT} --set 'controller.phi2=[.nan, x2, 0]'", 2, {"controller.phi2", "entry 1", "malformed number"}},
       {"run {N3} --out {OUT} --set ode.input_gain=0", 2, {"ode.input_gain", "positive"}},
       {"run {E2} --out {OUT} --set ode.phi3=[0]", 2, {"controller", "phi3"}},
       {"run {E3} --out {OUT} --set control_period=0.0015", 2, {"control_period", "whole multiple"}},

@@ -65,6 +65,7 @@ TEST(ExpressionTest, ErrorsNameTheCharacter) {
                               "log sqrt abs tanh sinh cosh atan)");
   EXPECT_EQ(ParseError("2*#"), "at character 3: expected a number, x1 … x9, a function or '(', found '#'");
   EXPECT_EQ(ParseError("  "), "at character 1: empty expression");
+  EXPECT_EQ(ParseError("x1*1e999"), "at character 4: number out of range");
   EXPECT_EQ(ParseError(std::string(300, '(') + "x1" + std::string(300, ')')), "at character 101: nested more than 100 levels deep");
   EXPECT_EQ(ParseError(std::string(300, '-') + "x1"), "at character 101: nested more than 100 levels deep");
   EXPECT_EQ(At(std::string(90, '(') + "x1" + std::string(90, ')'), {2}), 2);
