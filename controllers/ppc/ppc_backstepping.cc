@@ -143,9 +143,13 @@ void PpcBackstepping::DeclareOutputs() {
   if (xi_index_ >= 0) slots_.xi = signals_.Add("xi", "[u]");
   slots_.zeta = signals_.Add("zeta", "-");
   slots_.z = signals_.Add("z1", "-");
-  for (int i = 2; i <= n_; ++i) signals_.Add("z" + std::to_string(i), "[x" + std::to_string(i) + "]");
+  // std::string(…).append: GCC 12's -Wrestrict misfires on "literal" + std::string (bug 105329).
+  for (int i = 2; i <= n_; ++i) {
+    signals_.Add(std::string("z").append(std::to_string(i)), std::string("[x").append(std::to_string(i)).append("]"));
+  }
   for (int i = 1; i < n_; ++i) {
-    const int slot = signals_.Add("alpha" + std::to_string(i), "[x" + std::to_string(i + 1) + "]");
+    const int slot = signals_.Add(std::string("alpha").append(std::to_string(i)),
+                                  std::string("[x").append(std::to_string(i + 1)).append("]"));
     if (i == 1) slots_.alpha = slot;
   }
   for (int k = 1; k <= r_; ++k) {

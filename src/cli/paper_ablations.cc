@@ -23,7 +23,7 @@ const std::string kDeltaSmall = "controller.delta=" + FormatDouble(kVanishingRat
 // fails at t = 0.6 ms on e(0) = 10 with δ ≈ 0: CV_CONV_FAILURE).
 Ablation E1WithoutTheLaw(PaperRunner& runner, const std::vector<PaperRun>& runs, const std::vector<double>& errors,
                          std::vector<PaperRun>* out) {
-  Ablation a{"E1: lower input peak", "the δ law (" + kRho1Off + ": δ stays ≈ 0; 1 ms sampled loop)", true, ""};
+  Ablation a{"E1: lower input peak", "the δ law (" + kRho1Off + ": δ stays ≈ 0; 1 ms sampled loop)", true, "", ""};
   for (double e0 : errors) {
     out->push_back(runner.Run("e1", "sappc", "ode", e0, {kRho1Off}, "rho1-off"));
     const RunMetrics& off = out->back().metrics;
@@ -99,7 +99,7 @@ Claim E2Plane(PaperRunner& runner, PlaneCount* plane) {
 // Theorem 2 where it is tested: E3 from x1(0) = 6 m, where law (16) lowers δ (|e| > p).
 Claim Theorem2WhereDeltaFalls(PaperRunner& runner, std::vector<PaperRun>* out) {
   constexpr double kX0 = 6.0;
-  out->push_back(runner.Run("e3", "sappc", "mujoco", kX0, {}, "x" + FormatDouble(kX0)));
+  out->push_back(runner.Run("e3", "sappc", "mujoco", kX0, {}, std::string("x").append(FormatDouble(kX0))));
   const TraceTable trace(runner.RunFolder(out->back().id) + "/trace.csv");
   const auto& t = trace.Column(OutputRole::kTime);
   const auto& delta = trace.Column(OutputRole::kDecayRate);

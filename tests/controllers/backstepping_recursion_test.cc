@@ -120,9 +120,9 @@ TEST_P(RecursionPartialsTest, AutomaticDifferentiationMatchesRichardsonDifferenc
 
 INSTANTIATE_TEST_SUITE_P(Orders, RecursionPartialsTest,
                          ::testing::Combine(::testing::Values(2, 3, 4), ::testing::Bool()),
-                         [](const auto& info) {
-                           return "N" + std::to_string(std::get<0>(info.param)) +
-                                  (std::get<1>(info.param) ? "Damped" : "");
+                         [](const auto& test_info) {
+                           return "N" + std::to_string(std::get<0>(test_info.param)) +
+                                  (std::get<1>(test_info.param) ? "Damped" : "");
                          });
 
 // Step 1 against Table I/II's printed α1 = −(c1 z1 + μ2)/μ1 − κ μ1 z1 − θ̂ᵀφ1 + ẏ_d, evaluated

@@ -360,7 +360,7 @@ std::vector<IdentityCase> Cases() {
 }
 
 INSTANTIATE_TEST_SUITE_P(Orders, LyapunovIdentityAnyOrderTest, ::testing::ValuesIn(Cases()),
-                         [](const auto& info) { return info.param.name; });
+                         [](const auto& test_info) { return test_info.param.name; });
 
 // Where the δ model needs θ (n = 3, psi_form rate, φ1 ≠ 0: β^(3) needs δ̈, hence ė with θ̂
 // for θ), the cancellation is not exact: V̇ differs from the design's sum. With θ̂ → θ in the
