@@ -69,10 +69,10 @@ MujocoPlant::MujocoPlant(const mjModel* model, const std::string& model_label,
   }
   // u is the actuator's own force (ctrl, clamped); the joint feels gear·u, so a gear g ≠ 1 is
   // an input gain the scenario states (controller.input_gain = g/m for the MSD).
-  const bool unit_gain = model->actuator_gaintype[a] == mjGAIN_FIXED && model->actuator_gainprm[a * mjNGAIN] == 1.0 &&
-                         model->actuator_biastype[a] == mjBIAS_NONE && model->actuator_gear[6 * a] > 0;
+  const bool force_is_ctrl = model->actuator_gaintype[a] == mjGAIN_FIXED && model->actuator_gainprm[a * mjNGAIN] == 1.0 &&
+                             model->actuator_biastype[a] == mjBIAS_NONE && model->actuator_gear[6 * a] > 0;
   const int dynamics = model->actuator_dyntype[a];
-  if (!unit_gain || (dynamics != mjDYN_NONE && dynamics != mjDYN_FILTER)) {
+  if (!force_is_ctrl || (dynamics != mjDYN_NONE && dynamics != mjDYN_FILTER)) {
     throw std::invalid_argument("actuator '" + binding.actuator +
                                 "' must be a <motor> with a positive gear (force = ctrl, torque on the joint = gear·ctrl) "
                                 "or a <general dyntype=\"filter\"> with gain 1 and a positive gear (a first-order "
