@@ -20,25 +20,32 @@ void RequirePositive(double x, const std::string& key, const std::string& unit) 
 
 }  // namespace
 
+EnvelopeLaw EnvelopeLawOf(const PpcParams& p) {
+  EnvelopeLaw law;
+  law.adaptive = p.decay == DecayLaw::kAdaptive;
+  law.saturation = p.saturation;
+  law.rate_form = p.psi_form == PsiForm::kRate;
+  law.model_delta_derivatives = p.delta_ddot == DeltaDdot::kModel;
+  law.psi_inf = p.psi_inf;
+  law.rho1 = p.rho1;
+  law.rho2 = p.rho2;
+  return law;
+}
+
+RecursionDesign RecursionDesignOf(const PpcParams& p) {
+  RecursionDesign design;
+  design.c = p.c;
+  design.a = 1.0 - p.psi_inf * p.psi_inf;
+  design.kappa = p.nonlinear_damping ? 1.0 : 0.0;
+  design.gamma = p.gamma;
+  design.phi = p.phi;
+  return design;
+}
+
 PpcBackstepping::PpcBackstepping(const PpcParams& params, int plant_order) : params_(params), n_(plant_order) {
   CheckParameters();
-  a_ = 1.0 - params_.psi_inf * params_.psi_inf;
-  EnvelopeLaw law;
-  law.adaptive = params_.decay == DecayLaw::kAdaptive;
-  law.saturation = params_.saturation;
-  law.rate_form = params_.psi_form == PsiForm::kRate;
-  law.model_delta_derivatives = params_.delta_ddot == DeltaDdot::kModel;
-  law.psi_inf = params_.psi_inf;
-  law.rho1 = params_.rho1;
-  law.rho2 = params_.rho2;
-  envelope_ = std::make_unique<DecayEnvelope>(law, params_.phi);
-  RecursionDesign design;
-  design.c = params_.c;
-  design.a = a_;
-  design.kappa = params_.nonlinear_damping ? 1.0 : 0.0;
-  design.gamma = params_.gamma;
-  design.phi = params_.phi;
-  recursion_ = std::make_unique<BacksteppingRecursion>(design);
+  envelope_ = std::make_unique<DecayEnvelope>(EnvelopeLawOf(params_), params_.phi);
+  recursion_ = std::make_unique<BacksteppingRecursion>(RecursionDesignOf(params_));
   DeclareOutputs();
 }
 

@@ -93,6 +93,10 @@ struct PpcParams {
   double delta = 0.0;  // gppc
 };
 
+// The pieces the controller is built from, as its parameters give them.
+EnvelopeLaw EnvelopeLawOf(const PpcParams& params);
+RecursionDesign RecursionDesignOf(const PpcParams& params);
+
 class PpcBackstepping final : public Controller {
  public:
   PpcBackstepping(const PpcParams& params, int plant_order);
@@ -124,7 +128,6 @@ class PpcBackstepping final : public Controller {
   PpcParams params_;
   int n_;
   int r_;
-  double a_;
   std::unique_ptr<DecayEnvelope> envelope_;
   std::unique_ptr<BacksteppingRecursion> recursion_;
   int delta_index_ = -1, mu0_index_ = -1, xi_index_ = -1, psi_index_ = -1;  // in states_

@@ -139,31 +139,11 @@ class Harness {
     rin.beta = envelope_.Evaluate(ein).beta;
     return recursion_.Evaluate(rin).alpha[i - 1];
   }
-  static EnvelopeLaw Law(const PpcParams& p) {
-    EnvelopeLaw law;
-    law.adaptive = p.decay == DecayLaw::kAdaptive;
-    law.saturation = p.saturation;
-    law.rate_form = p.psi_form == PsiForm::kRate;
-    law.psi_inf = p.psi_inf;
-    law.rho1 = p.rho1;
-    law.rho2 = p.rho2;
-    return law;
-  }
-  static RecursionDesign Design(const PpcParams& p) {
-    RecursionDesign d;
-    d.c = p.c;
-    d.a = 1 - p.psi_inf * p.psi_inf;
-    d.kappa = p.nonlinear_damping ? 1 : 0;
-    d.gamma = p.gamma;
-    d.phi = p.phi;
-    return d;
-  }
-
   const IdentityCase& tc_;
   PpcParams p_;
   PpcBackstepping controller_;
-  DecayEnvelope envelope_{Law(p_), p_.phi};
-  BacksteppingRecursion recursion_{Design(p_)};
+  DecayEnvelope envelope_{EnvelopeLawOf(p_), p_.phi};
+  BacksteppingRecursion recursion_{RecursionDesignOf(p_)};
   Eigen::Vector2d theta_;
   ppcbed::Signal reference_;
   std::map<std::string, int> slot_;

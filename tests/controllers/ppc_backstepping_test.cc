@@ -435,8 +435,8 @@ INSTANTIATE_TEST_SUITE_P(
                       TableIICase{false, AdaptationTerm::kTable, true, DecayLaw::kAdaptive},
                       TableIICase{true, AdaptationTerm::kTable, true, DecayLaw::kFixed},
                       TableIICase{false, AdaptationTerm::kProjected, false, DecayLaw::kFixed}),
-    [](const auto& info) {
-      const TableIICase& c = info.param;
+    [](const auto& test_info) {
+      const TableIICase& c = test_info.param;
       return std::string(c.decay == DecayLaw::kFixed ? "Gppc" : "Sappc") + (c.damping ? "Damped" : "") +
              (c.term == AdaptationTerm::kTable ? "TableTerm" : "Projected") + (c.on_bound ? "OnTheBound" : "Inside");
     });

@@ -1,6 +1,8 @@
 // A scenario run through the same path as `ppcbed run`, with its trace kept in memory.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -13,6 +15,13 @@ struct CapturedRun {
   RunMetrics metrics;
   TraceCapture trace;
 };
+
+// max_i |a_i − b_i| over the common length.
+inline double MaxAbsDifference(const std::vector<double>& a, const std::vector<double>& b) {
+  double d = 0;
+  for (size_t i = 0; i < std::min(a.size(), b.size()); ++i) d = std::max(d, std::abs(a[i] - b[i]));
+  return d;
+}
 
 inline CapturedRun RunCaptured(const std::string& scenario_file, const std::vector<std::string>& sets = {}) {
   PreparedRun run = PrepareRun(scenario_file, sets);

@@ -13,7 +13,7 @@
 
 #include "prepared_run.h"
 #include "test_support.h"
-#include "trace_capture.h"
+#include "captured_run.h"
 
 namespace ppcbed {
 namespace {
@@ -32,9 +32,7 @@ testing::TraceCapture RunColumns(const std::string& scenario, const std::vector<
 
 double MaxAbsDifference(const std::vector<double>& a, const std::vector<double>& b) {
   EXPECT_EQ(a.size(), b.size());
-  double d = 0;
-  for (size_t i = 0; i < std::min(a.size(), b.size()); ++i) d = std::max(d, std::abs(a[i] - b[i]));
-  return d;
+  return testing::MaxAbsDifference(a, b);
 }
 
 class CrossEngineTest : public ::testing::TestWithParam<std::string> {};

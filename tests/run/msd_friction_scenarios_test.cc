@@ -12,13 +12,8 @@
 namespace ppcbed {
 namespace {
 
+using testing::MaxAbsDifference;
 using testing::SourcePath;
-
-double MaxAbsDifference(const std::vector<double>& a, const std::vector<double>& b) {
-  double d = 0;
-  for (size_t i = 0; i < std::min(a.size(), b.size()); ++i) d = std::max(d, std::abs(a[i] - b[i]));
-  return d;
-}
 
 // (controller, max |e|/P with friction, the frictionless model's, least |Δx1| against it)
 struct FrictionCase {
