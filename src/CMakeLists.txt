@@ -8,6 +8,9 @@ add_library(ppcbed_core
   continuous_integrators.cc
   csv.cc
   expression.cc
+  straight_line_program.cc
+  symbolic_scalar.cc
+  tiered_program.cc
   mujoco_error.cc
   mujoco_handles.cc
   mujoco_plant.cc
@@ -29,3 +32,6 @@ find_package(Boost 1.74 REQUIRED)
 find_package(SUNDIALS 6 REQUIRED)
 target_link_libraries(ppcbed_core PUBLIC mujoco::mujoco Eigen3::Eigen yaml-cpp PRIVATE Boost::headers SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared)
 target_compile_options(ppcbed_core PRIVATE ${PPCBED_WARNINGS})
+# The compiler a TieredProgram compiles with (as C: tiered_program.h), unless PPCBED_CC says.
+target_compile_definitions(ppcbed_core PRIVATE PPCBED_C_COMPILER="${CMAKE_CXX_COMPILER}")
+target_link_libraries(ppcbed_core PRIVATE ${CMAKE_DL_LIBS})

@@ -182,10 +182,18 @@ Dual<T, N> atan(const Dual<T, N>& x) {
   using std::atan;
   return Chain(x, atan(x.v), T(1.0) / (T(1.0) + x.v * x.v));
 }
-// |x| with the derivative sign(x) (+1 at 0, the side `Value(x) >= 0` picks everywhere).
+// sign(x) = +1 for x ≥ 0 (−0 included), −1 below: the derivative of |x|, constant in x.
+inline double Sign(double x) { return x >= 0 ? 1.0 : -1.0; }
+template <class T, int N>
+Dual<T, N> Sign(const Dual<T, N>& x) {
+  return Dual<T, N>(Sign(x.v), {});
+}
+// |x| with the derivative sign(x) (+1 at 0). By the chain rule rather than by a branch on
+// the value, so that a recorded scalar (symbolic_scalar.h) takes the same path.
 template <class T, int N>
 Dual<T, N> abs(const Dual<T, N>& x) {
-  return Value(x) >= 0 ? x : -x;
+  using std::abs;
+  return Chain(x, abs(x.v), Sign(x.v));
 }
 
 }  // namespace ppcbed

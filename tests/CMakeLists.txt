@@ -7,7 +7,8 @@ function(ppcbed_test name)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     PPCBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    PPCBED_EXECUTABLE="$<TARGET_FILE:ppcbed>")
+    PPCBED_EXECUTABLE="$<TARGET_FILE:ppcbed>"
+    PPCBED_TEST_C_COMPILER="${CMAKE_CXX_COMPILER}")
   target_compile_options(${name} PRIVATE ${PPCBED_WARNINGS})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES ENVIRONMENT "${PPCBED_TEST_ENVIRONMENT}")
 endfunction()
@@ -24,6 +25,8 @@ ppcbed_test(core_tests
   src/yaml_section_test.cc
   src/continuous_integrators_test.cc
   src/dual_test.cc
+  src/symbolic_scalar_test.cc
+  src/tiered_program_test.cc
   src/expression_test.cc
   src/sensor_channel_test.cc
   src/actuator_channel_test.cc
