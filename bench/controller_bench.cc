@@ -1,7 +1,9 @@
 // Cost of one controller update next to the cost of one mj_step of the same model,
 // measured in one run (ratios, not absolute times, are what carry between machines).
 //   build/bench/controller_bench [iterations]
-// Each figure is the best of 7 trials of `iterations` calls (default 200000).
+// Each figure is the best of 7 trials of `iterations` calls (default 200000). Last, the
+// backstepping recursion alone: the straight-line program Evaluate runs against the nested
+// dual numbers it was recorded from (EvaluateByDuals), with the program's size.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -11,6 +13,7 @@
 #include <vector>
 
 #include "mujoco_error.h"
+#include "ppc/ppc_backstepping.h"
 #include "prepared_run.h"
 
 namespace {
@@ -26,6 +29,31 @@ double BestNanosecondsPerCall(long iterations, const std::function<void()>& call
     best = std::min(best, ns);
   }
   return best;
+}
+
+// The recursion of each sappc case by program and by duals, at a point inside the funnel.
+void PrintRecursionCosts(const std::string& root, long iterations, double step_ns) {
+  std::printf("\n%-34s %9s %12s %12s %9s\n", "recursion (sappc)", "program", "program ns", "duals ns", "speed-up");
+  for (const char* scenario : {"paper/e1_sappc", "paper/e3_sappc", "msd_lag/e3_sappc", "higher_order/pendulum_lag_sappc",
+                               "flexible_joint/track_sappc"}) {
+    ppcbed::PreparedRun r = ppcbed::PrepareRun(root + "/scenarios/" + scenario + ".yaml", {});
+    const auto& recursion = dynamic_cast<const ppcbed::ppc::PpcBackstepping&>(*r.controller).recursion();
+    const int n = recursion.order();
+    const std::vector<double> x = {0.3, -0.1, 0.5, 0.2}, theta(static_cast<size_t>(recursion.parameters()), 0.1);
+    ppcbed::ppc::RecursionInput in;
+    in.x = x.data();
+    in.theta_hat = theta.data();
+    in.yd = {0.2, 0.2, 1.0, -3.0, 4.0};
+    in.beta = {0.8, -0.3, 0.2, 0.1, -0.05};
+    double sink = 0;
+    const double program = BestNanosecondsPerCall(iterations, [&] { sink += recursion.Evaluate(in).partial; });
+    const double duals = BestNanosecondsPerCall(std::max(1L, iterations / (n >= 4 ? 20 : 1)),
+                                                [&] { sink += recursion.EvaluateByDuals(in).partial; });
+    const std::string label = std::string(scenario) + " (n = " + std::to_string(n) + ")";
+    std::printf("%-34s %9d %12.1f %12.1f %8.1fx   (program %.3f of a step)\n", label.c_str(), recursion.operations(),
+                program, duals, duals / program, program / step_ns);
+    if (sink == 42.0) std::puts("");
+  }
 }
 
 }  // namespace
@@ -82,5 +110,6 @@ int main(int argc, char** argv) {
     std::printf("%-34s %12.1f %14.3f\n", label.c_str(), ns, ns / step_ns);
     if (sink == 42.0) std::puts("");  // keep the calls observable
   }
+  PrintRecursionCosts(root, iterations, step_ns);
   return 0;
 }

@@ -3,7 +3,7 @@
 // step). Bare stepping is MuJoCo's testspeed loop: mj_step with a constant control. Between
 // the two, where the time goes: the plant adapter alone (Advance with a constant command), the
 // closed loop without a trace, and with trace.csv written.
-//   build/bench/stepping_bench [simulated_seconds]   (default 20 s per trial)
+//   build/bench/stepping_bench [simulated_seconds [scenario …]]   (default 20 s per trial, all models)
 // Each rate is the best of 5 trials; the ratio is the closed loop with trace.csv over bare.
 #include <chrono>
 #include <cstdio>
@@ -85,8 +85,9 @@ int main(int argc, char** argv) {
   const double seconds = argc > 1 ? std::atof(argv[1]) : 20.0;
   ppcbed::MujocoWarningRecorder recorder;
   const std::string trace_path = (std::filesystem::temp_directory_path() / "ppcbed_stepping_bench_trace.csv").string();
-  const std::vector<std::string> scenarios = {"paper/e3_sappc", "pendulum/swing_sappc", "msd_lag/e3_sappc",
-                                              "msd_friction/e3_sappc", "flexible_joint/track_sappc"};
+  std::vector<std::string> scenarios = {"paper/e3_sappc", "pendulum/swing_sappc", "msd_lag/e3_sappc",
+                                        "msd_friction/e3_sappc", "flexible_joint/track_sappc"};
+  if (argc > 2) scenarios.assign(argv + 2, argv + argc);
   std::printf("steps per second, best of 5 trials of %g simulated s; ratio = closed loop with trace / bare\n", seconds);
   std::printf("%-28s %12s %12s %12s %12s %7s\n", "scenario", "bare", "adapter", "loop", "loop+trace", "ratio");
   for (const std::string& name : scenarios) {

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "dual.h"
+#include "symbolic_scalar.h"
 
 namespace ppcbed::ppc {
 namespace {
@@ -31,27 +32,40 @@ struct Step {
   std::array<std::array<T, R>, N> dtheta{};    // ∂α_k/∂θ̂ for k = 1 … i−1, at index k−1
 };
 
+// C is the scalar of the exogenous coefficients: double, or Sym when the recursion is recorded.
+template <class C>
 struct Context {
   const RecursionDesign& design;
-  const RecursionInput& input;
+  const std::array<C, kMaxPlantOrder + 1>& yd;
+  const std::array<C, kMaxPlantOrder + 1>& beta;
   int n;
 };
 
+// x·c for a coefficient c one or more nesting levels below x.
+template <class T, class C>
+T TimesCoefficient(const T& x, const C& c) {
+  if constexpr (std::is_same_v<C, double>) {
+    return x * c;
+  } else {
+    return x * T(c);
+  }
+}
+
 // The k-th derivative of a signal at shift s: Σ_{j≥k} c_j s^{j−k}/(j−k)!.
-template <class T>
-T Shifted(const std::array<double, kMaxPlantOrder + 1>& c, int k, int n, const T& s) {
+template <class T, class C>
+T Shifted(const std::array<C, kMaxPlantOrder + 1>& c, int k, int n, const T& s) {
   T sum(0.0), power(1.0);
   double factorial = 1.0;
   for (int j = k; j <= n; ++j) {
     if (j > k) factorial *= j - k;
-    sum = sum + power * (c[j] / factorial);
+    sum = sum + TimesCoefficient(power, c[j] / factorial);
     power = power * s;
   }
   return sum;
 }
 
-template <class T, int N, int R>
-std::array<T, R> RegressorAt(const Context& k, int i, const Point<T, N, R>& w) {
+template <class T, class C, int N, int R>
+std::array<T, R> RegressorAt(const Context<C>& k, int i, const Point<T, N, R>& w) {
   std::array<T, R> phi{};
   const auto& entries = k.design.phi[static_cast<size_t>(i - 1)].entries();
   for (int j = 0; j < R; ++j) {
@@ -67,8 +81,8 @@ T Dot(const std::array<T, R>& a, const std::array<T, R>& b) {
   return sum;
 }
 
-template <class T, size_t R>
-std::array<T, R> TimesGamma(const Context& k, const std::array<T, R>& v) {
+template <class T, class C, size_t R>
+std::array<T, R> TimesGamma(const Context<C>& k, const std::array<T, R>& v) {
   std::array<T, R> out;
   for (size_t j = 0; j < R; ++j) {
     T sum(0.0);
@@ -80,22 +94,24 @@ std::array<T, R> TimesGamma(const Context& k, const std::array<T, R>& v) {
 
 // Step 1: z1, α1, τ1. With g = e² + a, A = S/μ, B = μS the ratios of μ cancel in closed form:
 // (c1 z1 + μ2)/μ1 = c1 A g^{3/2}/(aβ) + (β̇/β) e g/a and μ1 z1 = aβ B g^{−3/2}.
-template <class T, int N, int R>
-Step<T, N, R> First(const Context& k, const Point<T, N, R>& w) {
+template <class T, class C, int N, int R>
+Step<T, N, R> First(const Context<C>& k, const Point<T, N, R>& w) {
   using std::sqrt;
   Step<T, N, R> out;
   const double a = k.design.a;
-  const T yd = Shifted(k.input.yd, 0, k.n, w.s), yd_dot = Shifted(k.input.yd, 1, k.n, w.s);
-  const T beta = Shifted(k.input.beta, 0, k.n, w.s), beta_dot = Shifted(k.input.beta, 1, k.n, w.s);
+  const T yd = Shifted(k.yd, 0, k.n, w.s), yd_dot = Shifted(k.yd, 1, k.n, w.s);
+  const T beta = Shifted(k.beta, 0, k.n, w.s), beta_dot = Shifted(k.beta, 1, k.n, w.s);
   const T e = w.x[0] - yd;
   const T g = e * e + a;
   const T sg = sqrt(g);
   const T g32 = g * sg;
   const T zeta = beta * (e / sg);
   out.zeta = zeta;
-  if (!(std::abs(Value(zeta)) < 1.0)) {
-    out.violated = true;
-    return out;
+  if constexpr (!kRecorded<T>) {  // a recorded run checks ζ when its program runs
+    if (!(std::abs(Value(zeta)) < 1.0)) {
+      out.violated = true;
+      return out;
+    }
   }
   const T zz = zeta * zeta, gap = 1.0 - zz;
   const T z1 = zeta / gap;
@@ -154,8 +170,8 @@ struct Built {
   std::array<T, R> tau{};        // τ_i
 };
 
-template <class T, int M, int N, int R>
-Built<T, R> BuildStep(const Context& k, int i, const Point<T, N, R>& w, const Dual<T, M>& alpha_low,
+template <class T, class C, int M, int N, int R>
+Built<T, R> BuildStep(const Context<C>& k, int i, const Point<T, N, R>& w, const Dual<T, M>& alpha_low,
                       const Step<T, N, R>& prev, const T& z_shift) {
   Built<T, R> out;
   out.z = w.x[i - 1] - alpha_low.v - z_shift;
@@ -187,8 +203,8 @@ Built<T, R> BuildStep(const Context& k, int i, const Point<T, N, R>& w, const Du
 }
 
 // Steps 1 … I at scalar T: α_I and everything step I + 1 needs.
-template <int I, class T, int N, int R>
-Step<T, N, R> Level(const Context& k, const Point<T, N, R>& w) {
+template <int I, class T, class C, int N, int R>
+Step<T, N, R> Level(const Context<C>& k, const Point<T, N, R>& w) {
   if constexpr (I == 1) {
     return First(k, w);
   } else {
@@ -205,6 +221,35 @@ Step<T, N, R> Level(const Context& k, const Point<T, N, R>& w) {
   }
 }
 
+// Every step: z1 … zn, α1 … α_{n−1}, τn, and α_n's part without (∂α_{n−1}/∂θ̂)·θ̂̇.
+template <class T, int N, int R>
+struct Outcome {
+  Step<T, N, R> last;
+  T partial{};
+  std::array<T, R> dtheta{};  // ∂α_{n−1}/∂θ̂ (n ≥ 2)
+};
+
+template <class T, class C, int N, int R>
+Outcome<T, N, R> Recursion(const Context<C>& k, const Point<T, N, R>& w, const T& z_shift) {
+  Outcome<T, N, R> out;
+  if constexpr (N == 1) {
+    out.last = First(k, w);
+    out.partial = out.last.alpha;
+  } else {
+    constexpr int M = kWidth<N - 1, R>;
+    const Step<Dual<T, M>, N, R> low = Level<N - 1>(k, Seed<N - 1>(w));
+    out.last = ValuesOf(low);
+    if (!out.last.violated) {
+      const Built<T, R> b = BuildStep(k, N, w, low.alpha, out.last, z_shift);
+      out.last.z[N - 1] = b.z;
+      out.last.tau = b.tau;
+      out.partial = b.partial;
+      out.dtheta = b.dtheta;
+    }
+  }
+  return out;
+}
+
 template <int N, int R>
 Point<double, N, R> TopPoint(const RecursionInput& in) {
   Point<double, N, R> w;
@@ -212,6 +257,32 @@ Point<double, N, R> TopPoint(const RecursionInput& in) {
   for (int j = 0; j < R; ++j) w.theta[j] = in.theta_hat[j];
   w.s = in.s;
   return w;
+}
+
+// The program's inputs, in order: x1 … xn, θ̂ (r), s, z_shift, y_d^(0 … 4), β^(0 … 4); its
+// outputs: ζ, z1 … zn, α1 … α_{max(1, n−1)}, partial, ∂α_{n−1}/∂θ̂ (r), τn (r).
+constexpr int kSignalInputs = 2 * (kMaxPlantOrder + 1);
+
+template <int N, int R>
+StraightLineProgram Record(const RecursionDesign& design) {
+  SymbolicGraph graph;
+  const SymbolicGraph::Scope scope(&graph);
+  Point<Sym, N, R> w;
+  for (Sym& x : w.x) x = graph.Input();
+  for (Sym& theta : w.theta) theta = graph.Input();
+  w.s = graph.Input();
+  const Sym z_shift = graph.Input();
+  std::array<Sym, kMaxPlantOrder + 1> yd, beta;
+  for (Sym& c : yd) c = graph.Input();
+  for (Sym& c : beta) c = graph.Input();
+  const Outcome<Sym, N, R> o = Recursion(Context<Sym>{design, yd, beta, N}, w, z_shift);
+  std::vector<Sym> outputs = {o.last.zeta};
+  outputs.insert(outputs.end(), o.last.z.begin(), o.last.z.end());
+  outputs.insert(outputs.end(), o.last.alphas.begin(), o.last.alphas.begin() + std::max(1, N - 1));
+  outputs.push_back(o.partial);
+  outputs.insert(outputs.end(), o.dtheta.begin(), o.dtheta.end());
+  outputs.insert(outputs.end(), o.last.tau.begin(), o.last.tau.end());
+  return StraightLineProgram(graph, outputs);
 }
 
 // Calls f.template operator()<N, R>() for the runtime n and r.
@@ -248,35 +319,53 @@ BacksteppingRecursion::BacksteppingRecursion(RecursionDesign design)
     throw std::invalid_argument(std::to_string(r_) + " parameters: 1 … " + std::to_string(kMaxRecursionParameters) +
                                 " are supported");
   }
+  program_ = TieredProgram(ForSizes(n_, r_, [&]<int N, int R>() { return Record<N, R>(design_); }));
+}
+
+RecursionResult BacksteppingRecursion::Evaluate(const RecursionInput& in) const {
+  std::array<double, kMaxPlantOrder + kMaxRecursionParameters + 2 + kSignalInputs> inputs{};
+  double* p = std::copy(in.x, in.x + n_, inputs.data());
+  p = std::copy(in.theta_hat, in.theta_hat + r_, p);
+  *p++ = in.s;
+  *p++ = in.z_shift;
+  p = std::copy(in.yd.begin(), in.yd.end(), p);
+  std::copy(in.beta.begin(), in.beta.end(), p);
+  std::array<double, 1 + 2 * kMaxPlantOrder + 1 + 2 * kMaxRecursionParameters> outputs{};
+  // n ≤ 2: the nested duals, which the compiler inlines whole, beat the interpreter.
+  if (n_ <= 2 && !program_.RunCompiled(inputs.data(), outputs.data())) return EvaluateByDuals(in);
+  if (n_ > 2) program_.Run(inputs.data(), outputs.data());
+
+  RecursionResult out;
+  const double* o = outputs.data();
+  out.zeta = *o++;
+  if (!(std::abs(out.zeta) < 1.0)) {  // outside the funnel: nothing else is defined
+    out.violated = true;
+    return out;
+  }
+  for (int i = 0; i < n_; ++i) out.z[i] = *o++;
+  for (int i = 0; i < std::max(1, n_ - 1); ++i) out.alpha[i] = *o++;
+  out.partial = *o++;
+  for (int j = 0; j < r_; ++j) out.dalpha_dtheta[j] = *o++;
+  for (int j = 0; j < r_; ++j) out.tau[j] = *o++;
+  if (n_ == 1) std::fill(out.dalpha_dtheta.begin(), out.dalpha_dtheta.end(), 0.0);
+  return out;
 }
 
 template <int N, int R>
-RecursionResult BacksteppingRecursion::EvaluateFor(const RecursionInput& in) const {
-  const Context k{design_, in, N};
-  const Point<double, N, R> w = TopPoint<N, R>(in);
+RecursionResult BacksteppingRecursion::EvaluateByDualsFor(const RecursionInput& in) const {
+  const Context<double> k{design_, in.yd, in.beta, N};
+  const Outcome<double, N, R> o = Recursion(k, TopPoint<N, R>(in), in.z_shift);
   RecursionResult out;
-  Step<double, N, R> last;
-  if constexpr (N == 1) {
-    last = First(k, w);
-    out.partial = last.alpha;
-  } else {
-    constexpr int M = kWidth<N - 1, R>;
-    const Step<Dual<double, M>, N, R> low = Level<N - 1>(k, Seed<N - 1>(w));
-    last = ValuesOf(low);
-    if (!last.violated) {
-      const Built<double, R> b = BuildStep(k, N, w, low.alpha, last, in.z_shift);
-      last.z[N - 1] = b.z;
-      last.tau = b.tau;
-      out.partial = b.partial;
-      for (int j = 0; j < R; ++j) out.dalpha_dtheta[j] = b.dtheta[j];
-    }
-  }
-  out.violated = last.violated;
-  out.zeta = last.zeta;
+  out.violated = o.last.violated;
+  out.zeta = o.last.zeta;
   if (out.violated) return out;
-  for (int i = 0; i < N; ++i) out.z[i] = last.z[i];
-  for (int i = 0; i < std::max(1, N - 1); ++i) out.alpha[i] = last.alphas[i];
-  for (int j = 0; j < R; ++j) out.tau[j] = last.tau[j];
+  for (int i = 0; i < N; ++i) out.z[i] = o.last.z[i];
+  for (int i = 0; i < std::max(1, N - 1); ++i) out.alpha[i] = o.last.alphas[i];
+  out.partial = o.partial;
+  for (int j = 0; j < R; ++j) {
+    out.tau[j] = o.last.tau[j];
+    if (N > 1) out.dalpha_dtheta[j] = o.dtheta[j];
+  }
   return out;
 }
 
@@ -285,17 +374,16 @@ std::vector<double> BacksteppingRecursion::LastGradientFor(const RecursionInput&
   if constexpr (N == 1) {
     throw std::invalid_argument("LastGradient needs n >= 2");
   } else {
-    constexpr int M = kWidth<N - 1, R>;
-    const Context k{design_, in, N};
-    const Step<Dual<double, M>, N, R> low = Level<N - 1>(k, Seed<N - 1>(TopPoint<N, R>(in)));
+    const Context<double> k{design_, in.yd, in.beta, N};
+    const Step<Dual<double, kWidth<N - 1, R>>, N, R> low = Level<N - 1>(k, Seed<N - 1>(TopPoint<N, R>(in)));
     std::vector<double> out = {low.alpha.v};
     out.insert(out.end(), low.alpha.d.begin(), low.alpha.d.end());
     return out;
   }
 }
 
-RecursionResult BacksteppingRecursion::Evaluate(const RecursionInput& input) const {
-  return ForSizes(n_, r_, [&]<int N, int R>() { return EvaluateFor<N, R>(input); });
+RecursionResult BacksteppingRecursion::EvaluateByDuals(const RecursionInput& input) const {
+  return ForSizes(n_, r_, [&]<int N, int R>() { return EvaluateByDualsFor<N, R>(input); });
 }
 
 std::vector<double> BacksteppingRecursion::LastGradient(const RecursionInput& input) const {

@@ -15,6 +15,11 @@
 // with the coupling C_1 = μ1 z1 (erratum 1) and C_{i−1} = z_{i−1} for i ≥ 3, and κ = 1 with
 // Table II's nonlinear damping. At i = n the controller replaces Γτ_n by the θ̂̇ it integrates
 // (adaptation_term), so the recursion returns α_n without that term. docs/derivation.md §10.
+//
+// The construction runs the recursion once on recorded scalars (symbolic_scalar.h) and keeps
+// the double operations it does as a straight-line program; Evaluate runs that program. It
+// gives the nested duals' results bit for bit and skips their repeated mixed partials and
+// identically zero derivatives: at n = 4 with four parameters, ~40× fewer operations.
 #pragma once
 
 #include <Eigen/Core>
@@ -23,6 +28,7 @@
 
 #include "plant.h"
 #include "regressor.h"
+#include "tiered_program.h"
 
 namespace ppcbed::ppc {
 
@@ -65,20 +71,29 @@ class BacksteppingRecursion {
   int order() const { return n_; }
   int parameters() const { return r_; }
 
+  // By the program recorded at construction (no allocation after a thread's first call).
   RecursionResult Evaluate(const RecursionInput& input) const;
-  // α_{n−1} (n ≥ 2) and its gradient in (x1 … x_{n−1}, θ̂1 … θ̂r, s), as the last step sees it.
+  // The same on the nested dual numbers the program was recorded from: what the tests check
+  // Evaluate against, bit for bit. Dozens of times slower at n = 4.
+  RecursionResult EvaluateByDuals(const RecursionInput& input) const;
+  // α_{n−1} (n ≥ 2) and its gradient in (x1 … x_{n−1}, θ̂1 … θ̂r, s), as the last step sees it
+  // (nested duals).
   std::vector<double> LastGradient(const RecursionInput& input) const;
 
   const RecursionDesign& design() const { return design_; }
+  // The number of double operations one Evaluate runs.
+  int operations() const { return program_.program().operations(); }
+  const TieredProgram& program() const { return program_; }
 
  private:
   template <int N, int R>
-  RecursionResult EvaluateFor(const RecursionInput& input) const;
+  RecursionResult EvaluateByDualsFor(const RecursionInput& input) const;
   template <int N, int R>
   std::vector<double> LastGradientFor(const RecursionInput& input) const;
 
   RecursionDesign design_;
   int n_, r_;
+  TieredProgram program_;  // the recursion recorded for this design (symbolic_scalar.h)
 };
 
 }  // namespace ppcbed::ppc

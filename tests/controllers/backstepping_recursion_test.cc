@@ -2,7 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
 #include <functional>
 #include <limits>
 #include <random>
@@ -120,6 +124,59 @@ TEST_P(RecursionPartialsTest, AutomaticDifferentiationMatchesRichardsonDifferenc
 
 INSTANTIATE_TEST_SUITE_P(Orders, RecursionPartialsTest,
                          ::testing::Combine(::testing::Values(2, 3, 4), ::testing::Bool()),
+                         [](const auto& test_info) {
+                           return "N" + std::to_string(std::get<0>(test_info.param)) +
+                                  (std::get<1>(test_info.param) ? "Damped" : "");
+                         });
+
+void ExpectSameResult(const RecursionResult& a, const RecursionResult& b, int n, int r, const std::string& where) {
+  // == on doubles: the program may give +0 where the duals give −0 (symbolic_scalar.h).
+  ASSERT_EQ(a.violated, b.violated) << where;
+  EXPECT_EQ(a.zeta, b.zeta) << where;
+  if (a.violated) return;
+  for (int i = 0; i < n; ++i) EXPECT_EQ(a.z[i], b.z[i]) << where << " z" << i + 1;
+  for (int i = 0; i < std::max(1, n - 1); ++i) EXPECT_EQ(a.alpha[i], b.alpha[i]) << where << " alpha" << i + 1;
+  EXPECT_EQ(a.partial, b.partial) << where;
+  for (int j = 0; j < r; ++j) {
+    EXPECT_EQ(a.dalpha_dtheta[j], b.dalpha_dtheta[j]) << where << " dalpha/dtheta" << j + 1;
+    EXPECT_EQ(a.tau[j], b.tau[j]) << where << " tau" << j + 1;
+  }
+}
+
+// Evaluate runs the straight-line program recorded from the nested duals (interpreted, then
+// compiled): every result the same as the duals', at random states, shifts s and compensator
+// shifts, and outside the funnel, for n = 1 … 4 with nonlinear regressors in every step.
+class RecursionProgramTest : public ::testing::TestWithParam<std::tuple<int, bool>> {};
+
+TEST_P(RecursionProgramTest, GivesTheNestedDualsResultsInterpretedAndCompiled) {
+  const int n = std::get<0>(GetParam());
+  const bool damping = std::get<1>(GetParam());
+  const std::filesystem::path cache = std::filesystem::temp_directory_path() /
+                                      ("ppcbed_recursion_cache_" + std::to_string(::getpid()));
+  setenv("PPCBED_CACHE_DIR", cache.c_str(), 1);
+  const BacksteppingRecursion rec(Design(n, damping));
+  const int r = rec.parameters();
+  for (const bool compiled : {false, true}) {
+    if (compiled) {
+      ASSERT_TRUE(rec.program().CompileNow()) << rec.program().runner();
+    }
+    std::mt19937 rng(300 + n);
+    for (int trial = 0; trial < 40; ++trial) {
+      Sample s = RandomSample(n, r, rng);
+      s.in.s = trial % 3 == 0 ? 0.0 : 0.01 * trial;
+      s.in.z_shift = trial % 2 == 0 ? 0.0 : 0.1;
+      if (trial == 39) s.x[0] = s.in.yd[0] + 50.0;  // outside the funnel
+      const std::string where = std::string(compiled ? "compiled" : "interpreted") + " trial " + std::to_string(trial);
+      ExpectSameResult(rec.Evaluate(s.in), rec.EvaluateByDuals(s.in), n, r, where);
+    }
+  }
+  EXPECT_EQ(rec.program().runner().rfind("compiled (", 0), 0u) << rec.program().runner();
+  unsetenv("PPCBED_CACHE_DIR");
+  std::filesystem::remove_all(cache);
+}
+
+INSTANTIATE_TEST_SUITE_P(Orders, RecursionProgramTest,
+                         ::testing::Combine(::testing::Values(1, 2, 3, 4), ::testing::Bool()),
                          [](const auto& test_info) {
                            return "N" + std::to_string(std::get<0>(test_info.param)) +
                                   (std::get<1>(test_info.param) ? "Damped" : "");
