@@ -192,11 +192,13 @@ Eigen::VectorXd PpcBackstepping::InitialState(const ControlContext& c) const {
   return s;
 }
 
-Eigen::VectorXd PpcBackstepping::Project(const Eigen::VectorXd& theta, const Eigen::VectorXd& gamma_tau) const {
+ParameterVector PpcBackstepping::Project(Eigen::Ref<const Eigen::VectorXd> theta,
+                                         Eigen::Ref<const Eigen::VectorXd> gamma_tau) const {
   const double bound2 = params_.theta_max * params_.theta_max;
   const double outward = theta.dot(gamma_tau);  // ∇𝒫ᵀΓτ / 2 for 𝒫 = ‖θ̂‖² − θM²
   if (theta.squaredNorm() < bound2 || outward <= 0) return gamma_tau;
-  const Eigen::VectorXd gamma_theta = params_.gamma * theta;
+  ParameterVector gamma_theta(theta.size());
+  gamma_theta.noalias() = params_.gamma * theta;
   return gamma_tau - gamma_theta * (outward / theta.dot(gamma_theta));
 }
 
@@ -240,10 +242,12 @@ void PpcBackstepping::Evaluate(const ControlContext& c, const Eigen::VectorXd& s
   const RecursionResult f = recursion_->Evaluate(RecursionAt(c, s, env.beta));
   const Eigen::Map<const Eigen::VectorXd> theta(s.data(), r_);
   const Eigen::Map<const Eigen::VectorXd> tau(f.tau.data(), r_);
-  const Eigen::VectorXd gamma_tau = p.gamma * tau;
-  const Eigen::VectorXd theta_dot = f.violated ? Eigen::VectorXd::Zero(r_) : Project(theta, gamma_tau);
+  // Fixed-capacity vectors: no allocation per update (the same products as VectorXd's).
+  ParameterVector gamma_tau(r_);
+  gamma_tau.noalias() = p.gamma * tau;
+  const ParameterVector theta_dot = f.violated ? ParameterVector::Zero(r_) : Project(theta, gamma_tau);
   // θ̂̇ in v's term ∂α_{n−1}/∂θ̂·θ̂̇: the update as integrated, or Γτn as Table II prints it.
-  const Eigen::VectorXd& theta_dot_in_v = p.adaptation_term == AdaptationTerm::kProjected ? theta_dot : gamma_tau;
+  const ParameterVector& theta_dot_in_v = p.adaptation_term == AdaptationTerm::kProjected ? theta_dot : gamma_tau;
   const double xi = xi_index_ >= 0 ? s[xi_index_] : 0.0;
   double v = 0.0;
   if (f.violated) {

@@ -66,6 +66,9 @@
 
 namespace ppcbed::ppc {
 
+// θ̂-sized vectors without allocation (r ≤ kMaxRecursionParameters).
+using ParameterVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxRecursionParameters, 1>;
+
 enum class DecayLaw { kAdaptive, kFixed };  // sappc, gppc
 enum class PsiForm { kLiteral, kRate };
 enum class DeltaDdot { kModel, kNeglect };
@@ -109,10 +112,11 @@ class PpcBackstepping final : public Controller {
 
   // Projection of Krstić et al. for the ball ‖θ̂‖ ≤ θM: Γτ, minus its outward normal part
   // when θ̂ is on (or beyond) the boundary and Γτ points out.
-  Eigen::VectorXd Project(const Eigen::VectorXd& theta_hat, const Eigen::VectorXd& gamma_tau) const;
+  ParameterVector Project(Eigen::Ref<const Eigen::VectorXd> theta_hat, Eigen::Ref<const Eigen::VectorXd> gamma_tau) const;
   // μ0 of (8) from the initial state (sappc).
   double InitialMu0(const ControlContext& context) const;
   const PpcParams& params() const { return params_; }
+  const BacksteppingRecursion& recursion() const { return *recursion_; }
 
  private:
   void CheckParameters();
