@@ -2,7 +2,7 @@
 // measured in one run (ratios, not absolute times, are what carry between machines).
 //   build/bench/controller_bench [iterations]
 // Each figure is the best of 7 trials of `iterations` calls (default 200000). Last, the
-// backstepping recursion alone: the straight-line program Evaluate runs against the nested
+// backstepping recursion alone (n ≥ 2): the straight-line program Evaluate runs against the nested
 // dual numbers it was recorded from (EvaluateByDuals), with the program's size.
 #include <chrono>
 #include <cstdio>
@@ -32,9 +32,10 @@ double BestNanosecondsPerCall(long iterations, const std::function<void()>& call
 }
 
 // The recursion of each sappc case by program and by duals, at a point inside the funnel.
-void PrintRecursionCosts(const std::string& root, long iterations, double step_ns) {
-  std::printf("\n%-34s %9s %12s %12s %9s\n", "recursion (sappc)", "program", "program ns", "duals ns", "speed-up");
-  for (const char* scenario : {"paper/e1_sappc", "paper/e3_sappc", "msd_lag/e3_sappc", "higher_order/pendulum_lag_sappc",
+void PrintRecursionCosts(const std::string& root, long iterations) {
+  std::printf("\n%-34s %9s %12s %12s %9s %10s   %s\n", "recursion (sappc)", "program", "program ns", "duals ns",
+              "speed-up", "record ms", "program runner");
+  for (const char* scenario : {"paper/e3_sappc", "msd_lag/e3_sappc", "higher_order/pendulum_lag_sappc",
                                "flexible_joint/track_sappc"}) {
     ppcbed::PreparedRun r = ppcbed::PrepareRun(root + "/scenarios/" + scenario + ".yaml", {});
     const auto& recursion = dynamic_cast<const ppcbed::ppc::PpcBackstepping&>(*r.controller).recursion();
@@ -49,9 +50,12 @@ void PrintRecursionCosts(const std::string& root, long iterations, double step_n
     const double program = BestNanosecondsPerCall(iterations, [&] { sink += recursion.Evaluate(in).partial; });
     const double duals = BestNanosecondsPerCall(std::max(1L, iterations / (n >= 4 ? 20 : 1)),
                                                 [&] { sink += recursion.EvaluateByDuals(in).partial; });
+    const auto start = Clock::now();
+    for (int k = 0; k < 5; ++k) ppcbed::ppc::BacksteppingRecursion again(recursion.design());
+    const double record_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count() / 5;
     const std::string label = std::string(scenario) + " (n = " + std::to_string(n) + ")";
-    std::printf("%-34s %9d %12.1f %12.1f %8.1fx   (program %.3f of a step)\n", label.c_str(), recursion.operations(),
-                program, duals, duals / program, program / step_ns);
+    std::printf("%-34s %9d %12.1f %12.1f %8.1fx %10.2f   %s\n", label.c_str(), recursion.operations(), program, duals,
+                duals / program, record_ms, recursion.program().runner().c_str());
     if (sink == 42.0) std::puts("");
   }
 }
@@ -110,6 +114,6 @@ int main(int argc, char** argv) {
     std::printf("%-34s %12.1f %14.3f\n", label.c_str(), ns, ns / step_ns);
     if (sink == 42.0) std::puts("");  // keep the calls observable
   }
-  PrintRecursionCosts(root, iterations, step_ns);
+  PrintRecursionCosts(root, iterations);
   return 0;
 }

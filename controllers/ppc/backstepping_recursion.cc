@@ -319,20 +319,22 @@ BacksteppingRecursion::BacksteppingRecursion(RecursionDesign design)
     throw std::invalid_argument(std::to_string(r_) + " parameters: 1 … " + std::to_string(kMaxRecursionParameters) +
                                 " are supported");
   }
-  program_ = TieredProgram(ForSizes(n_, r_, [&]<int N, int R>() { return Record<N, R>(design_); }));
+  if (n_ > 1) program_ = TieredProgram(ForSizes(n_, r_, [&]<int N, int R>() { return Record<N, R>(design_); }));
 }
 
 RecursionResult BacksteppingRecursion::Evaluate(const RecursionInput& in) const {
-  std::array<double, kMaxPlantOrder + kMaxRecursionParameters + 2 + kSignalInputs> inputs{};
-  double* p = std::copy(in.x, in.x + n_, inputs.data());
+  // n = 1: the duals, a few dozen operations the compiler inlines whole, beat any call.
+  if (n_ == 1) return EvaluateByDuals(in);
+  std::array<double, kMaxPlantOrder + kMaxRecursionParameters + 2 + kSignalInputs> inputs;  // the first
+  double* p = std::copy(in.x, in.x + n_, inputs.data());                                    // n + r + 12 used
   p = std::copy(in.theta_hat, in.theta_hat + r_, p);
   *p++ = in.s;
   *p++ = in.z_shift;
   p = std::copy(in.yd.begin(), in.yd.end(), p);
   std::copy(in.beta.begin(), in.beta.end(), p);
-  std::array<double, 1 + 2 * kMaxPlantOrder + 1 + 2 * kMaxRecursionParameters> outputs{};
-  // n ≤ 2: the nested duals, which the compiler inlines whole, beat the interpreter.
-  if (n_ <= 2 && !program_.RunCompiled(inputs.data(), outputs.data())) return EvaluateByDuals(in);
+  std::array<double, 1 + 2 * kMaxPlantOrder + 1 + 2 * kMaxRecursionParameters> outputs;
+  // n = 2: the duals beat the interpreter, not the compiled program.
+  if (n_ == 2 && !program_.RunCompiled(inputs.data(), outputs.data())) return EvaluateByDuals(in);
   if (n_ > 2) program_.Run(inputs.data(), outputs.data());
 
   RecursionResult out;
@@ -347,7 +349,6 @@ RecursionResult BacksteppingRecursion::Evaluate(const RecursionInput& in) const 
   out.partial = *o++;
   for (int j = 0; j < r_; ++j) out.dalpha_dtheta[j] = *o++;
   for (int j = 0; j < r_; ++j) out.tau[j] = *o++;
-  if (n_ == 1) std::fill(out.dalpha_dtheta.begin(), out.dalpha_dtheta.end(), 0.0);
   return out;
 }
 

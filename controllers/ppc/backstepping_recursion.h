@@ -71,7 +71,8 @@ class BacksteppingRecursion {
   int order() const { return n_; }
   int parameters() const { return r_; }
 
-  // By the program recorded at construction (no allocation after a thread's first call).
+  // By the program recorded at construction (no allocation after a thread's first call); for
+  // n = 1, and for n = 2 until the program is compiled, by the duals, which are faster there.
   RecursionResult Evaluate(const RecursionInput& input) const;
   // The same on the nested dual numbers the program was recorded from: what the tests check
   // Evaluate against, bit for bit. Dozens of times slower at n = 4.
@@ -81,8 +82,9 @@ class BacksteppingRecursion {
   std::vector<double> LastGradient(const RecursionInput& input) const;
 
   const RecursionDesign& design() const { return design_; }
-  // The number of double operations one Evaluate runs.
-  int operations() const { return program_.program().operations(); }
+  // The number of double operations one Evaluate's program runs (n ≥ 2; 0 for n = 1).
+  int operations() const { return n_ > 1 ? program_.program().operations() : 0; }
+  // The program (n ≥ 2).
   const TieredProgram& program() const { return program_; }
 
  private:
@@ -93,7 +95,7 @@ class BacksteppingRecursion {
 
   RecursionDesign design_;
   int n_, r_;
-  TieredProgram program_;  // the recursion recorded for this design (symbolic_scalar.h)
+  TieredProgram program_;  // the recursion recorded for this design (symbolic_scalar.h), n ≥ 2
 };
 
 }  // namespace ppcbed::ppc

@@ -145,7 +145,8 @@ void ExpectSameResult(const RecursionResult& a, const RecursionResult& b, int n,
 
 // Evaluate runs the straight-line program recorded from the nested duals (interpreted, then
 // compiled): every result the same as the duals', at random states, shifts s and compensator
-// shifts, and outside the funnel, for n = 1 … 4 with nonlinear regressors in every step.
+// shifts, and outside the funnel, for n = 2 … 4 with nonlinear regressors in every step (n = 1
+// runs the duals themselves).
 class RecursionProgramTest : public ::testing::TestWithParam<std::tuple<int, bool>> {};
 
 TEST_P(RecursionProgramTest, GivesTheNestedDualsResultsInterpretedAndCompiled) {
@@ -176,7 +177,7 @@ TEST_P(RecursionProgramTest, GivesTheNestedDualsResultsInterpretedAndCompiled) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Orders, RecursionProgramTest,
-                         ::testing::Combine(::testing::Values(1, 2, 3, 4), ::testing::Bool()),
+                         ::testing::Combine(::testing::Values(2, 3, 4), ::testing::Bool()),
                          [](const auto& test_info) {
                            return "N" + std::to_string(std::get<0>(test_info.param)) +
                                   (std::get<1>(test_info.param) ? "Damped" : "");
