@@ -80,6 +80,12 @@ void MujocoPlant::BindJoints(const std::string& model_label, const MujocoPlantBi
   BindActuator(model_label, binding, driven);
 }
 
+PlantUnits MujocoPlant::units() const {
+  const auto hinge = [&](int joint) { return model_->jnt_type[joint] == mjJNT_HINGE; };
+  const int driven = model_->actuator_trnid[2 * actuator_];
+  return {hinge(joint_) ? "rad" : "m", hinge(driven) ? "N·m" : "N"};
+}
+
 void MujocoPlant::BindActuator(const std::string& model_label, const MujocoPlantBinding& binding, int driven_joint) {
   actuator_ = mj_name2id(model_, mjOBJ_ACTUATOR, binding.actuator.c_str());
   if (actuator_ < 0) {

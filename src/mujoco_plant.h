@@ -51,6 +51,8 @@ class MujocoPlant final : public Plant {
   double applied_input() const override;
   std::optional<std::string> fault() const override { return fault_; }
   const std::vector<std::string>& warnings() const override { return warnings_; }
+  // x1 in m or rad (slide or hinge), u in the actuated joint's generalized force: N or N·m.
+  PlantUnits units() const override;
 
   const mjModel* model() const { return model_; }
   const mjData* data() const { return data_.get(); }

@@ -14,13 +14,19 @@ namespace ppcbed {
 // give y_d up to its 4th derivative, SignalSample::kMaxDerivative).
 inline constexpr int kMaxPlantOrder = 4;
 
+// The units of the output x1 and of the input u, for reports; empty where the plant cannot
+// know them (the ODE engine's equations carry none).
+struct PlantUnits {
+  std::string output, input;
+};
+
 class Plant {
  public:
   virtual ~Plant() = default;
 
   // n: the number of states x1..xn.
   virtual int order() const = 0;
-  // ū [N]: |u| ≤ ū for the applied input.
+  // ū [u's unit]: |u| ≤ ū for the applied input.
   virtual double input_limit() const = 0;
 
   // Puts the plant at t = 0 in state x0 (size order()).
@@ -35,6 +41,7 @@ class Plant {
   virtual std::optional<std::string> fault() const = 0;
   // Warnings the engine raised so far, in order.
   virtual const std::vector<std::string>& warnings() const = 0;
+  virtual PlantUnits units() const { return {}; }
 };
 
 }  // namespace ppcbed

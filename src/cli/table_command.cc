@@ -2,6 +2,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
+#include <array>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -30,6 +32,17 @@ std::string SpecCells(const Json& spec) {
          " | " + Cell(spec["first_exit"], 3) + " |";
 }
 
+// "[N]" and "[m·s]" when every run's summary states the same units, else the symbols "[u]" and
+// "[x1·s]" (ODE runs carry no units; a table may mix plants).
+std::array<std::string, 2> UnitLabels(const std::vector<Json>& summaries) {
+  const Json& first = summaries.front()["units"];
+  const bool shared = first.is_object() && std::all_of(summaries.begin(), summaries.end(), [&](const Json& s) {
+                        return s.contains("units") && s["units"] == first;
+                      });
+  if (!shared) return {"[u]", "[x1·s]"};
+  return {"[" + first["u"].get<std::string>() + "]", "[" + first["x1"].get<std::string>() + "·s]"};
+}
+
 }  // namespace
 
 std::string RunTable(const std::vector<std::string>& run_dirs) {
@@ -41,8 +54,9 @@ std::string RunTable(const std::vector<std::string>& run_dirs) {
     summaries.push_back(ReadJsonFile(file.string()));
     any_spec = any_spec || (summaries.back().contains("spec") && !summaries.back()["spec"].is_null());
   }
-  std::string table =
-      "| run | controller | status | max \\|e\\|/P | settling [s] | peak \\|u\\| [N] | saturated | IAE [m·s] | final δ [1/s] |";
+  const std::array<std::string, 2> units = UnitLabels(summaries);
+  std::string table = "| run | controller | status | max \\|e\\|/P | settling [s] | peak \\|u\\| " + units[0] +
+                      " | saturated | IAE " + units[1] + " | final δ [1/s] |";
   table += any_spec ? " spec | max \\|e\\|/ρ | first exit [s] |\n" : "\n";
   table += any_spec ? "|---|---|---|---|---|---|---|---|---|---|---|---|\n" : "|---|---|---|---|---|---|---|---|---|\n";
   for (size_t i = 0; i < run_dirs.size(); ++i) {

@@ -70,6 +70,8 @@ std::string SummaryJson(const PreparedRun& run, const RunMetrics& m, double wall
                                        {"value", JsonNumber(m.failure_value)}}
                                 : Json(nullptr);
   j["input_limit"] = run.plant->input_limit();
+  const PlantUnits units = run.plant->units();
+  j["units"] = units.output.empty() ? Json(nullptr) : Json{{"x1", units.output}, {"u", units.input}};
   j["max_e_over_P"] = m.has_funnel ? JsonNumber(m.max_e_over_P) : Json(nullptr);
   j["funnel_reopening"] = m.has_funnel ? JsonNumber(m.funnel_reopening) : Json(nullptr);
   j["peak_abs_u"] = m.peak_abs_u;

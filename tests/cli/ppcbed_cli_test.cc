@@ -60,6 +60,34 @@ TEST(PpcbedCliTest, TableComparesFinishedRuns) {
   EXPECT_NE(missing.output.find("no summary.json in '/nonexistent/run'"), std::string::npos) << missing.output;
 }
 
+// Each plant's units from its MuJoCo model (slide: m and N, hinge: rad and N·m); a table of one
+// plant's runs names them, a table mixing plants or ODE runs (no units) uses the symbols.
+TEST(PpcbedCliTest, TablesStateThePlantsUnits) {
+  const fs::path msd = Out("units_msd"), arm = Out("units_pendulum"), ode = Out("units_ode");
+  ASSERT_EQ(Ppcbed("run " + SourcePath("scenarios/paper/e3_sappc.yaml") + " --out " + msd.string() + " --set duration=0.2").code, 0);
+  ASSERT_EQ(Ppcbed("run " + SourcePath("scenarios/pendulum/swing_sappc.yaml") + " --out " + arm.string() +
+                   " --set duration=0.2").code, 0);
+  ASSERT_EQ(Ppcbed("run " + SourcePath("scenarios/paper/e3_sappc.yaml") + " --out " + ode.string() +
+                   " --set duration=0.2 --set engine=ode").code, 0);
+  auto units = [](const fs::path& run) {
+    std::ifstream in(run / "summary.json");
+    return nlohmann::json::parse(in)["units"];
+  };
+  EXPECT_EQ(units(msd), nlohmann::json({{"x1", "m"}, {"u", "N"}}));
+  EXPECT_EQ(units(arm), nlohmann::json({{"x1", "rad"}, {"u", "N·m"}}));
+  EXPECT_TRUE(units(ode).is_null());
+  auto header = [](const std::string& runs) {
+    const Result r = Ppcbed("table " + runs);
+    EXPECT_EQ(r.code, 0) << r.output;
+    return r.output.substr(0, r.output.find('\n'));
+  };
+  EXPECT_NE(header(msd.string()).find("peak \\|u\\| [N] | saturated | IAE [m·s]"), std::string::npos);
+  EXPECT_NE(header(arm.string()).find("peak \\|u\\| [N·m] | saturated | IAE [rad·s]"), std::string::npos);
+  EXPECT_NE(header(msd.string() + " " + arm.string()).find("peak \\|u\\| [u] | saturated | IAE [x1·s]"),
+            std::string::npos);
+  EXPECT_NE(header(msd.string() + " " + ode.string()).find("[u]"), std::string::npos);
+}
+
 size_t Count(const std::string& text, const std::string& what) {
   size_t n = 0;
   for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + what.size())) ++n;
