@@ -5,6 +5,10 @@
 // closed loop without a trace, and with trace.csv written.
 //   build/bench/stepping_bench [simulated_seconds [scenario …]]   (default 20 s per trial, all models)
 // Each rate is the best of 5 trials; the ratio is the closed loop with trace.csv over bare.
+// The controller's recursion program is compiled before timing (PPCBED_COMPILE=now unless
+// the environment says otherwise: a long sweep reaches the same state by itself; see
+// src/tiered_program.h); the last column says how it ran. trace.csv goes to the temp
+// folder (TMPDIR): on a disk, the kernel's share of writing it is part of the figure.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -14,6 +18,7 @@
 #include <vector>
 
 #include "background_trace_sink.h"
+#include "ppc/ppc_backstepping.h"
 #include "mujoco_error.h"
 #include "prepared_run.h"
 #include "trace_writer.h"
@@ -43,7 +48,16 @@ std::vector<double> BestRates(const Setup& setup, const std::vector<Timed>& vari
 
 struct Rates {
   double bare, adapter, loop, traced;
+  std::string runner;
 };
+
+// How the sappc recursion of `run` ran (n ≥ 2: its program; n = 1: the duals).
+std::string RunnerOf(const ppcbed::PreparedRun& run) {
+  const auto* ppc = dynamic_cast<const ppcbed::ppc::PpcBackstepping*>(run.controller.get());
+  if (ppc == nullptr || ppc->recursion().order() < 2) return "duals";
+  const std::string runner = ppc->recursion().program().runner();
+  return runner.substr(0, runner.find(' '));
+}
 
 Rates Measure(const std::string& scenario, double seconds, const std::string& trace_path) {
   const std::vector<std::string> sets = {"duration=" + std::to_string(seconds)};
@@ -76,24 +90,26 @@ Rates Measure(const std::string& scenario, double seconds, const std::string& tr
     return updates;
   };
   const std::vector<double> r = BestRates(setup, {bare, adapter, loop, traced});
-  return {r[0], r[1], r[2], r[3]};
+  return {r[0], r[1], r[2], r[3], RunnerOf(setup())};
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   const double seconds = argc > 1 ? std::atof(argv[1]) : 20.0;
+  setenv("PPCBED_COMPILE", "now", 0);
   ppcbed::MujocoWarningRecorder recorder;
   const std::string trace_path = (std::filesystem::temp_directory_path() / "ppcbed_stepping_bench_trace.csv").string();
   std::vector<std::string> scenarios = {"paper/e3_sappc", "pendulum/swing_sappc", "msd_lag/e3_sappc",
                                         "msd_friction/e3_sappc", "flexible_joint/track_sappc"};
   if (argc > 2) scenarios.assign(argv + 2, argv + argc);
   std::printf("steps per second, best of 5 trials of %g simulated s; ratio = closed loop with trace / bare\n", seconds);
-  std::printf("%-28s %12s %12s %12s %12s %7s\n", "scenario", "bare", "adapter", "loop", "loop+trace", "ratio");
+  std::printf("%-28s %12s %12s %12s %12s %7s  %s\n", "scenario", "bare", "adapter", "loop", "loop+trace", "ratio",
+              "recursion");
   for (const std::string& name : scenarios) {
     const Rates r = Measure(std::string(PPCBED_SOURCE_DIR) + "/scenarios/" + name + ".yaml", seconds, trace_path);
-    std::printf("%-28s %12.0f %12.0f %12.0f %12.0f %7.3f\n", name.c_str(), r.bare, r.adapter, r.loop, r.traced,
-                r.traced / r.bare);
+    std::printf("%-28s %12.0f %12.0f %12.0f %12.0f %7.3f  %s\n", name.c_str(), r.bare, r.adapter, r.loop, r.traced,
+                r.traced / r.bare, r.runner.c_str());
   }
   std::filesystem::remove(trace_path);
   return 0;
