@@ -110,23 +110,23 @@ std::string RunCompiler(const fs::path& c_file, const fs::path& object, const fs
 std::string CompileAndLoad(const TieredProgram::Entry& e, ProgramFunction* function) {
   const fs::path object = ObjectPath(e);
   std::error_code error;
-  if (!fs::exists(object, error)) {
-    fs::create_directories(object.parent_path(), error);
-    std::ostringstream unique;
-    unique << object.string() << "." << getpid() << "." << std::this_thread::get_id();
-    const fs::path c_file = unique.str() + ".c", temporary = unique.str() + ".so", log = unique.str() + ".log";
-    std::ofstream(c_file) << e.source;
-    if (!fs::exists(c_file, error)) return "cannot write " + c_file.string();
-    const std::string failed = RunCompiler(c_file, temporary, log);
-    fs::remove(c_file, error);
-    fs::remove(log, error);
-    if (!failed.empty()) {
-      fs::remove(temporary, error);
-      return failed;
-    }
-    fs::rename(temporary, object, error);  // atomic: another process sees all of it or none
-    if (error) return "cannot rename " + temporary.string() + ": " + error.message();
+  if (fs::exists(object, error) && Load(object, function).empty()) return "";
+  fs::remove(object, error);  // none, or one that does not load (a truncated file): made anew
+  fs::create_directories(object.parent_path(), error);
+  std::ostringstream unique;
+  unique << object.string() << "." << getpid() << "." << std::this_thread::get_id();
+  const fs::path c_file = unique.str() + ".c", temporary = unique.str() + ".so", log = unique.str() + ".log";
+  std::ofstream(c_file) << e.source;
+  if (!fs::exists(c_file, error)) return "cannot write " + c_file.string();
+  const std::string failed = RunCompiler(c_file, temporary, log);
+  fs::remove(c_file, error);
+  fs::remove(log, error);
+  if (!failed.empty()) {
+    fs::remove(temporary, error);
+    return failed;
   }
+  fs::rename(temporary, object, error);  // atomic: another process sees all of it or none
+  if (error) return "cannot rename " + temporary.string() + ": " + error.message();
   return Load(object, function);
 }
 

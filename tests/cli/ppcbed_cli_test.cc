@@ -88,6 +88,29 @@ TEST(PpcbedCliTest, TablesStateThePlantsUnits) {
   EXPECT_NE(header(msd.string() + " " + ode.string()).find("[u]"), std::string::npos);
 }
 
+// The recursion program compiled in one process is loaded by the next (not compiled again), a
+// broken cached object is made anew, and the trace is the same bytes as with compiling off.
+TEST(PpcbedCliTest, CompiledControlLawsAreCachedAndGiveTheSameTrace) {
+  const fs::path cache = Out("program_cache"), off = Out("compile_off"), first = Out("compile_first"),
+                 second = Out("compile_second"), third = Out("compile_third");
+  const std::string run = "run " + SourcePath("scenarios/msd_lag/e3_sappc.yaml") + " --set duration=1 --out ";
+  const std::string env = "PPCBED_CACHE_DIR=" + cache.string() + " PPCBED_COMPILE=";
+  ASSERT_EQ(ppcbed::testing::RunShell(env + "off " PPCBED_EXECUTABLE " " + run + off.string()).code, 0);
+  ASSERT_EQ(ppcbed::testing::RunShell(env + "now " PPCBED_EXECUTABLE " " + run + first.string()).code, 0);
+  std::vector<fs::path> objects;
+  for (const auto& f : fs::directory_iterator(cache)) objects.push_back(f.path());
+  ASSERT_EQ(objects.size(), 1u) << "one object, no leftovers";
+  const auto compiled_at = fs::last_write_time(objects[0]);
+  ASSERT_EQ(ppcbed::testing::RunShell(env + "now " PPCBED_EXECUTABLE " " + run + second.string()).code, 0);
+  EXPECT_EQ(fs::last_write_time(objects[0]), compiled_at) << "loaded from the cache, not compiled again";
+  std::ofstream(objects[0], std::ios::trunc) << "not an object";
+  ASSERT_EQ(ppcbed::testing::RunShell(env + "now " PPCBED_EXECUTABLE " " + run + third.string()).code, 0);
+  EXPECT_GT(fs::file_size(objects[0]), 1000u) << "the broken object was compiled anew";
+  const std::string trace = ppcbed::testing::Slurp(off / "trace.csv");
+  for (const fs::path& out : {first, second, third}) EXPECT_EQ(ppcbed::testing::Slurp(out / "trace.csv"), trace) << out;
+  fs::remove_all(cache);
+}
+
 size_t Count(const std::string& text, const std::string& what) {
   size_t n = 0;
   for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + what.size())) ++n;
