@@ -19,7 +19,8 @@
 // The construction runs the recursion once on recorded scalars (symbolic_scalar.h) and keeps
 // the double operations it does as a straight-line program; Evaluate runs that program. It
 // gives the nested duals' results bit for bit and skips their repeated mixed partials and
-// identically zero derivatives: at n = 4 with four parameters, ~40× fewer operations.
+// identically zero derivatives: at n = 4 with four parameters, compiled, 369× faster
+// (bench/controller_bench; docs/derivation.md §10.2).
 #pragma once
 
 #include <Eigen/Core>
