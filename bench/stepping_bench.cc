@@ -62,6 +62,8 @@ std::string RunnerOf(const ppcbed::PreparedRun& run) {
 Rates Measure(const std::string& scenario, double seconds, const std::string& trace_path) {
   const std::vector<std::string> sets = {"duration=" + std::to_string(seconds)};
   const Setup setup = [&] {
+    // The last trial's trace is deleted here, untimed: a run writes into a fresh folder.
+    std::filesystem::remove(trace_path);
     ppcbed::PreparedRun run = ppcbed::PrepareRun(scenario, sets);
     run.plant->Reset(run.options.x0);
     return run;
