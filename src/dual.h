@@ -196,4 +196,52 @@ Dual<T, N> abs(const Dual<T, N>& x) {
   return Chain(x, abs(x.v), Sign(x.v));
 }
 
+// Branch-free comparisons of the bottom values, and a selection by one: a branch written this
+// way computes both sides, so that a recorded scalar (symbolic_scalar.h) keeps both and chooses
+// when its program runs; for doubles they are the plain comparison and ?:.
+inline bool LessEqual(double a, double b) { return a <= b; }
+inline bool Less(double a, double b) { return a < b; }
+inline bool IsFinite(double x) { return std::isfinite(x); }
+template <class T, int N>
+auto LessEqual(const Dual<T, N>& a, const Dual<T, N>& b) {
+  return LessEqual(a.v, b.v);
+}
+template <class T, int N>
+auto LessEqual(const Dual<T, N>& a, double b) {
+  return LessEqual(a.v, b);
+}
+template <class T, int N>
+auto LessEqual(double a, const Dual<T, N>& b) {
+  return LessEqual(a, b.v);
+}
+template <class T, int N>
+auto Less(const Dual<T, N>& a, const Dual<T, N>& b) {
+  return Less(a.v, b.v);
+}
+template <class T, int N>
+auto Less(const Dual<T, N>& a, double b) {
+  return Less(a.v, b);
+}
+template <class T, int N>
+auto Less(double a, const Dual<T, N>& b) {
+  return Less(a, b.v);
+}
+template <class T, int N>
+auto IsFinite(const Dual<T, N>& x) {
+  return IsFinite(x.v);
+}
+inline double Select(bool condition, double if_true, double if_false) { return condition ? if_true : if_false; }
+template <class C, class T, int N>
+Dual<T, N> Select(const C& condition, const Dual<T, N>& if_true, const Dual<T, N>& if_false) {
+  Dual<T, N> r(Select(condition, if_true.v, if_false.v), {});
+  for (int k = 0; k < N; ++k) r.d[k] = Select(condition, if_true.d[k], if_false.d[k]);
+  return r;
+}
+// x without its derivatives, at every nesting level: what T(Value(x)) is for doubles.
+inline double DropDerivatives(double x) { return x; }
+template <class T, int N>
+Dual<T, N> DropDerivatives(const Dual<T, N>& x) {
+  return Dual<T, N>(DropDerivatives(x.v), {});
+}
+
 }  // namespace ppcbed

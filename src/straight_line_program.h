@@ -1,5 +1,5 @@
 // A branch-free sequence of double operations compiled from a SymbolicGraph: the operations
-// the chosen outputs depend on, in the order recorded, each reading two earlier slots.
+// the chosen outputs depend on, in the order recorded, each reading up to three earlier slots.
 // Running it gives what the recorded double code gives (symbolic_scalar.h), at the cost of
 // one switch per operation.
 #pragma once
@@ -33,7 +33,7 @@ class StraightLineProgram {
  private:
   struct Instruction {
     SymOp op;
-    std::int32_t a, b;  // slots; the result goes to the next slot
+    std::int32_t a, b, c;  // slots; the result goes to the next slot
   };
 
   int inputs_ = 0;

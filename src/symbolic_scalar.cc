@@ -11,7 +11,18 @@ namespace {
 thread_local SymbolicGraph* current_graph = nullptr;
 
 bool Commutes(SymOp op) { return op == SymOp::kAdd || op == SymOp::kMul; }
-bool Unary(SymOp op) { return op != SymOp::kAdd && op != SymOp::kSub && op != SymOp::kMul && op != SymOp::kDiv; }
+int Operands(SymOp op) {
+  switch (op) {
+    case SymOp::kAdd:
+    case SymOp::kSub:
+    case SymOp::kMul:
+    case SymOp::kDiv:
+    case SymOp::kLessEqual:
+    case SymOp::kLess: return 2;
+    case SymOp::kSelect: return 3;
+    default: return 1;
+  }
+}
 
 }  // namespace
 
@@ -58,10 +69,16 @@ bool SymbolicGraph::IsConstant(Sym s, double value) const {
 }
 
 // The exact rewrites of the header; true with *out set when one applies.
-bool SymbolicGraph::Simplify(SymOp op, Sym a, Sym b, Sym* out) {
+bool SymbolicGraph::Simplify(SymOp op, Sym a, Sym b, Sym c, Sym* out) {
   const auto constant = [&](Sym s) { return nodes_[static_cast<size_t>(s.id)].op == SymOp::kConstant; };
-  if (constant(a) && (Unary(op) || constant(b))) {
-    *out = Constant(ApplySymOp(op, nodes_[static_cast<size_t>(a.id)].value, nodes_[static_cast<size_t>(b.id)].value));
+  const auto value = [&](Sym s) { return nodes_[static_cast<size_t>(s.id)].value; };
+  if (op == SymOp::kSelect) {  // a known condition, or equal sides, choose at once
+    if (constant(a) || b.id == c.id) *out = (!constant(a) || value(a) != 0.0) ? b : c;
+    return constant(a) || b.id == c.id;
+  }
+  const int operands = Operands(op);
+  if (constant(a) && (operands == 1 || constant(b))) {
+    *out = Constant(ApplySymOp(op, value(a), value(b)));
     return true;
   }
   const bool a0 = IsConstant(a, 0.0), b0 = IsConstant(b, 0.0);
@@ -93,25 +110,30 @@ bool SymbolicGraph::Simplify(SymOp op, Sym a, Sym b, Sym* out) {
   }
 }
 
-Sym SymbolicGraph::Apply(SymOp op, Sym a, Sym b) {
-  if (Unary(op)) b = Sym();
+Sym SymbolicGraph::Apply(SymOp op, Sym a, Sym b, Sym c) {
+  const int operands = Operands(op);
+  if (operands < 2) b = Sym();
+  if (operands < 3) c = Sym();
   Sym simplified;
-  if (Simplify(op, a, b, &simplified)) return simplified;
+  if (Simplify(op, a, b, c, &simplified)) return simplified;
   if (Commutes(op) && b.id < a.id) std::swap(a, b);
-  const std::uint64_t key = (static_cast<std::uint64_t>(op) << 56) ^ (static_cast<std::uint64_t>(a.id) << 28) ^
-                            static_cast<std::uint64_t>(b.id);
+  const Key key{(static_cast<std::uint64_t>(op) << 32) | static_cast<std::uint32_t>(a.id),
+                (static_cast<std::uint64_t>(static_cast<std::uint32_t>(b.id)) << 32) | static_cast<std::uint32_t>(c.id)};
   if (const auto found = operations_.find(key); found != operations_.end()) return Sym::Node(found->second);
   Node node;
   node.op = op;
   node.a = a.id;
-  node.b = Unary(op) ? -1 : b.id;
+  node.b = operands >= 2 ? b.id : -1;
+  node.c = operands >= 3 ? c.id : -1;
   const Sym s = Add(node);
   operations_.emplace(key, s.id);
   return s;
 }
 
 namespace {
-Sym Record(SymOp op, const Sym& a, const Sym& b = Sym()) { return SymbolicGraph::Current().Apply(op, a, b); }
+Sym Record(SymOp op, const Sym& a, const Sym& b = Sym(), const Sym& c = Sym()) {
+  return SymbolicGraph::Current().Apply(op, a, b, c);
+}
 }  // namespace
 
 Sym operator+(const Sym& a, const Sym& b) { return Record(SymOp::kAdd, a, b); }
@@ -131,5 +153,11 @@ Sym cosh(const Sym& x) { return Record(SymOp::kCosh, x); }
 Sym atan(const Sym& x) { return Record(SymOp::kAtan, x); }
 Sym abs(const Sym& x) { return Record(SymOp::kAbs, x); }
 Sym Sign(const Sym& x) { return Record(SymOp::kSign, x); }
+Sym LessEqual(const Sym& a, const Sym& b) { return Record(SymOp::kLessEqual, a, b); }
+Sym Less(const Sym& a, const Sym& b) { return Record(SymOp::kLess, a, b); }
+Sym IsFinite(const Sym& x) { return Record(SymOp::kIsFinite, x); }
+Sym Select(const Sym& condition, const Sym& if_true, const Sym& if_false) {
+  return Record(SymOp::kSelect, condition, if_true, if_false);
+}
 
 }  // namespace ppcbed

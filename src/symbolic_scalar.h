@@ -26,13 +26,15 @@ namespace ppcbed {
 
 enum class SymOp : std::uint8_t {
   kInput, kConstant, kAdd, kSub, kMul, kDiv, kNeg, kSqrt, kExp, kLog, kSin, kCos, kTan, kTanh, kSinh, kCosh,
-  kAtan, kAbs, kSign
+  kAtan, kAbs, kSign,
+  kLessEqual, kLess, kIsFinite,  // 1 or 0
+  kSelect                        // a ≠ 0 ? b : c
 };
 
-// The double operation of each SymOp (b is ignored by the one-operand operations): what the
+// The double operation of each SymOp (b and c are ignored where unused): what the
 // program runs and what recording folds constants with, so that both agree to the bit.
 // Inputs and constants are not operations (NaN).
-inline double ApplySymOp(SymOp op, double a, double b) {
+inline double ApplySymOp(SymOp op, double a, double b, double c = 0.0) {
   switch (op) {
     case SymOp::kAdd: return a + b;
     case SymOp::kSub: return a - b;
@@ -51,6 +53,10 @@ inline double ApplySymOp(SymOp op, double a, double b) {
     case SymOp::kAtan: return std::atan(a);
     case SymOp::kAbs: return std::abs(a);
     case SymOp::kSign: return Sign(a);
+    case SymOp::kLessEqual: return a <= b ? 1.0 : 0.0;
+    case SymOp::kLess: return a < b ? 1.0 : 0.0;
+    case SymOp::kIsFinite: return std::isfinite(a) ? 1.0 : 0.0;
+    case SymOp::kSelect: return a != 0.0 ? b : c;
     case SymOp::kInput:
     case SymOp::kConstant: break;
   }
@@ -72,7 +78,7 @@ class SymbolicGraph {
  public:
   struct Node {
     SymOp op = SymOp::kConstant;
-    int a = -1, b = -1;  // operand nodes
+    int a = -1, b = -1, c = -1;  // operand nodes
     double value = 0.0;  // kConstant
     int input = -1;      // kInput: its index
   };
@@ -95,18 +101,25 @@ class SymbolicGraph {
   Sym Input();  // the next input, numbered from 0
   int inputs() const { return inputs_; }
   Sym Constant(double value);
-  Sym Apply(SymOp op, Sym a, Sym b = Sym());
+  Sym Apply(SymOp op, Sym a, Sym b = Sym(), Sym c = Sym());
 
   const std::vector<Node>& nodes() const { return nodes_; }
   bool IsConstant(Sym s, double value) const;
 
  private:
   Sym Add(const Node& node);
-  bool Simplify(SymOp op, Sym a, Sym b, Sym* out);
+  bool Simplify(SymOp op, Sym a, Sym b, Sym c, Sym* out);
+  struct Key {
+    std::uint64_t high, low;
+    bool operator==(const Key& other) const { return high == other.high && low == other.low; }
+  };
+  struct KeyHash {
+    size_t operator()(const Key& k) const { return std::hash<std::uint64_t>()(k.high * 0x9E3779B97F4A7C15ULL ^ k.low); }
+  };
 
   std::vector<Node> nodes_;
   std::unordered_map<std::uint64_t, int> constants_;  // by bit pattern (−0 and +0 apart)
-  std::unordered_map<std::uint64_t, int> operations_;  // by (op, a, b)
+  std::unordered_map<Key, int, KeyHash> operations_;  // by (op, a, b, c)
   int inputs_ = 0;
 };
 
@@ -127,6 +140,12 @@ Sym cosh(const Sym& x);
 Sym atan(const Sym& x);
 Sym abs(const Sym& x);
 Sym Sign(const Sym& x);
+// The recorded forms of dual.h's branch-free comparisons and selection.
+Sym LessEqual(const Sym& a, const Sym& b);
+Sym Less(const Sym& a, const Sym& b);
+Sym IsFinite(const Sym& x);
+Sym Select(const Sym& condition, const Sym& if_true, const Sym& if_false);
+inline Sym DropDerivatives(const Sym& x) { return x; }
 
 // True for Sym and any Dual nested over it: code that branches on a value asks this first,
 // since a recorded value is not known until the program runs.

@@ -55,6 +55,7 @@ ppcbed_test(controllers_tests
   controllers/funnel_controller_test.cc
   controllers/funnel_math_test.cc
   controllers/backstepping_recursion_test.cc
+  controllers/decay_envelope_test.cc
   controllers/ppc_backstepping_test.cc
   controllers/lyapunov_identity_test.cc
   controllers/theorem1_test.cc

@@ -10,13 +10,17 @@
 // w ← w + ε_j F(w) for j = 1 … n, and β^(k) is the coefficient of ε_1⋯ε_k. β^(n) needs
 // δ^(n−1) (rate) or δ^(n) (literal), hence e^(n−2) or e^(n−1): never ẋ_n (which needs u).
 // delta_ddot: neglect holds δ̇ at its value, so δ^(k) = 0 for k ≥ 2. docs/derivation.md §10.
+// Its branches (the law's cases, I(w) at |w| ≥ 1) are Select()s, so that it too is recorded once
+// into a program (symbolic_scalar.h) that runs compiled.
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <vector>
 
 #include "plant.h"
 #include "regressor.h"
+#include "tiered_program.h"
 
 namespace ppcbed::ppc {
 
@@ -49,30 +53,54 @@ struct Envelope {
 
 class DecayEnvelope {
  public:
+  static constexpr int kMaxParameters = 8;
+  // Throws std::invalid_argument for n outside 1 … 4 or more than kMaxParameters parameters.
   DecayEnvelope(const EnvelopeLaw& law, std::vector<Regressor> phi);
+  // By the program recorded at construction once it is compiled, by the nested duals until
+  // then (which beat the interpreter here); the same bits either way (tests/controllers).
   Envelope Evaluate(const EnvelopeInput& input) const;
+  Envelope EvaluateByDuals(const EnvelopeInput& input) const;
+  const TieredProgram& program() const { return program_; }
 
-  // δ̇ of the law split as gain + rate·δ at |e|, p, P (doubles or duals).
-  template <class T>
-  std::array<T, 2> DeltaLaw(const T& abs_e, const T& p, const T& P) const;
+  // The inputs at scalar C: double, or Sym when the envelope is recorded.
+  template <class C>
+  struct Inputs {
+    C t{}, delta{}, psi{}, s0{};
+    const C* x = nullptr;
+    const C* theta_hat = nullptr;
+    std::array<C, kMaxPlantOrder + 1> yd{};
+  };
   // The model flow F(w) and β(w), w = (x1 … xn, δ, Ψ, t); see the header comment.
   template <class T>
   using Flow = std::array<T, kMaxPlantOrder + 3>;
-  template <class T>
-  Flow<T> Field(const Flow<T>& w, const EnvelopeInput& in) const;
-  template <class T>
-  T Psi(const Flow<T>& w) const;
 
  private:
-  template <int Depth>
-  Envelope EvaluateAtDepth(const EnvelopeInput& input) const;
-  template <int Depth, class T>
-  auto NestedBeta(const Flow<T>& w, const EnvelopeInput& in) const;
+  template <class T>
+  struct Result {  // Envelope at scalar T
+    T psi = 1.0, P = INFINITY, p = INFINITY, abs_e = 0.0, delta_gain = 0.0, delta_rate = 0.0, psi_dot = 0.0;
+    std::array<T, kMaxPlantOrder + 1> beta{};
+  };
+  // δ̇ of the law split as gain + rate·δ at |e|, p, P (doubles, duals or recorded).
+  template <class T>
+  std::array<T, 2> DeltaLaw(const T& abs_e, const T& p, const T& P) const;
+  template <class T, class C>
+  Flow<T> Field(const Flow<T>& w, const Inputs<C>& in) const;
+  template <class T>
+  T Psi(const Flow<T>& w) const;
+  template <int Depth, class C>
+  Result<C> AtDepth(const Inputs<C>& in) const;
+  template <class C>
+  Result<C> Compute(const Inputs<C>& in) const;
+  template <int Depth, class T, class C>
+  auto NestedBeta(const Flow<T>& w, const Inputs<C>& in) const;
+  StraightLineProgram Record() const;
 
   EnvelopeLaw law_;
   std::vector<Regressor> phi_;
   int n_;
+  int r_;
   double a_;
+  TieredProgram program_;  // the envelope recorded for this law (symbolic_scalar.h)
 };
 
 }  // namespace ppcbed::ppc

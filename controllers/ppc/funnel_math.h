@@ -16,8 +16,8 @@
 
 namespace ppcbed::ppc {
 
-// Templated on the scalar so that the same lines serve plain doubles and the dual numbers
-// that differentiate them (dual.h); branches look at Value().
+// Templated on the scalar so that the same lines serve plain doubles, the dual numbers that
+// differentiate them (dual.h) and recorded scalars (symbolic_scalar.h): branches are Select()s.
 template <class T>
 T Eta(const T& e, double a) {
   using std::sqrt;
@@ -33,8 +33,8 @@ template <class T>
 T PerformanceI(const T& w, double a) {
   using std::sqrt;
   const T gap = 1.0 - w * w;
-  if (Value(gap) > 0) return std::sqrt(a) * w / sqrt(gap);
-  return T(Value(w) > 0 ? INFINITY : -INFINITY);
+  const T outside = Select(Less(0.0, w), T(INFINITY), T(-INFINITY));
+  return Select(Less(0.0, gap), std::sqrt(a) * w / sqrt(gap), outside);
 }
 inline double S(double zeta) { return zeta / (1.0 - zeta * zeta); }
 inline double SInverse(double s) { return 2.0 * s / (1.0 + std::sqrt(1.0 + 4.0 * s * s)); }
@@ -49,8 +49,7 @@ T Delta1(const T& ratio, double rho1) {
 template <class T>
 T Delta2(const T& abs_e, const T& p, const T& P, double rho2) {
   using std::log;
-  if (!std::isfinite(Value(P))) return T(0.0);
-  return rho2 * log((p - abs_e) / (P - p) + 1.0);
+  return Select(IsFinite(P), rho2 * log((p - abs_e) / (P - p) + 1.0), T(0.0));
 }
 
 }  // namespace ppcbed::ppc

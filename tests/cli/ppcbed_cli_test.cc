@@ -99,10 +99,11 @@ TEST(PpcbedCliTest, CompiledControlLawsAreCachedAndGiveTheSameTrace) {
   ASSERT_EQ(ppcbed::testing::RunShell(env + "now " PPCBED_EXECUTABLE " " + run + first.string()).code, 0);
   std::vector<fs::path> objects;
   for (const auto& f : fs::directory_iterator(cache)) objects.push_back(f.path());
-  ASSERT_EQ(objects.size(), 1u) << "one object, no leftovers";
-  const auto compiled_at = fs::last_write_time(objects[0]);
+  ASSERT_EQ(objects.size(), 2u) << "the recursion's object and the envelope's, no leftovers";
+  const auto compiled_at = fs::last_write_time(objects[0]), other_at = fs::last_write_time(objects[1]);
   ASSERT_EQ(ppcbed::testing::RunShell(env + "now " PPCBED_EXECUTABLE " " + run + second.string()).code, 0);
   EXPECT_EQ(fs::last_write_time(objects[0]), compiled_at) << "loaded from the cache, not compiled again";
+  EXPECT_EQ(fs::last_write_time(objects[1]), other_at);
   std::ofstream(objects[0], std::ios::trunc) << "not an object";
   ASSERT_EQ(ppcbed::testing::RunShell(env + "now " PPCBED_EXECUTABLE " " + run + third.string()).code, 0);
   EXPECT_GT(fs::file_size(objects[0]), 1000u) << "the broken object was compiled anew";
