@@ -47,7 +47,9 @@ DecayEnvelope::DecayEnvelope(const EnvelopeLaw& law, std::vector<Regressor> phi)
       r_(phi_.empty() ? 0 : phi_[0].size()), a_(1.0 - law.psi_inf * law.psi_inf) {
   if (n_ < 1 || n_ > kMaxPlantOrder) throw std::invalid_argument("DecayEnvelope: order out of range");
   if (r_ > kMaxParameters) throw std::invalid_argument("DecayEnvelope: more than 8 parameters");
-  program_ = TieredProgram(Record());
+  if (n_ == 1) return;
+  StraightLineProgram recorded = Record();
+  if (n_ >= 3 || recorded.operations() >= kShortestProgramAtOrder2) program_.emplace(std::move(recorded));
 }
 
 template <class T>
@@ -188,6 +190,7 @@ Envelope DecayEnvelope::EvaluateByDuals(const EnvelopeInput& e) const {
 }
 
 Envelope DecayEnvelope::Evaluate(const EnvelopeInput& e) const {
+  if (!program_) return EvaluateByDuals(e);
   std::array<double, 4 + 2 * kMaxPlantOrder + 1 + kMaxParameters> inputs;
   double* p = inputs.data();
   *p++ = e.t;
@@ -198,7 +201,7 @@ Envelope DecayEnvelope::Evaluate(const EnvelopeInput& e) const {
   p = std::copy(e.theta_hat, e.theta_hat + r_, p);
   std::copy(e.yd.begin(), e.yd.begin() + n_ + 1, p);
   std::array<double, 7 + kMaxPlantOrder + 1> o;
-  if (!program_.RunCompiled(inputs.data(), o.data())) return EvaluateByDuals(e);
+  if (!program_->RunCompiled(inputs.data(), o.data())) return EvaluateByDuals(e);
   Envelope out;
   out.psi = o[0];
   out.P = o[1];

@@ -16,6 +16,7 @@
 
 #include <array>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "plant.h"
@@ -56,11 +57,16 @@ class DecayEnvelope {
   static constexpr int kMaxParameters = 8;
   // Throws std::invalid_argument for n outside 1 … 4 or more than kMaxParameters parameters.
   DecayEnvelope(const EnvelopeLaw& law, std::vector<Regressor> phi);
+  // Where the duals inline beat a compiled call (controller_bench): at n = 1 always, and at
+  // n = 2 below this many operations (gppc's 30; sappc's 90 gain). Such an envelope keeps no
+  // program; at n ≥ 3 the nested duals always lose.
+  static constexpr int kShortestProgramAtOrder2 = 64;
   // By the program recorded at construction once it is compiled, by the nested duals until
   // then (which beat the interpreter here); the same bits either way (tests/controllers).
   Envelope Evaluate(const EnvelopeInput& input) const;
   Envelope EvaluateByDuals(const EnvelopeInput& input) const;
-  const TieredProgram& program() const { return program_; }
+  // The recorded program, or nullptr where the duals are faster (see above).
+  const TieredProgram* program() const { return program_ ? &*program_ : nullptr; }
 
   // The inputs at scalar C: double, or Sym when the envelope is recorded.
   template <class C>
@@ -100,7 +106,7 @@ class DecayEnvelope {
   int n_;
   int r_;
   double a_;
-  TieredProgram program_;  // the envelope recorded for this law (symbolic_scalar.h)
+  std::optional<TieredProgram> program_;  // the envelope recorded for this law (symbolic_scalar.h)
 };
 
 }  // namespace ppcbed::ppc

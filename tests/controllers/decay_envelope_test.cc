@@ -59,7 +59,8 @@ TEST_P(DecayEnvelopeProgramTest, CompiledGivesTheDualsResultsOnEveryBranch) {
         for (const bool model_dd : {true, false}) {
           EnvelopeLaw law{adaptive, saturation, rate_form, model_dd, 0.05, 2.0, 10.0};
           const DecayEnvelope envelope(law, Regressors(n));
-          ASSERT_TRUE(envelope.program().CompileNow()) << envelope.program().runner();
+          if (envelope.program() == nullptr) continue;  // too short to be worth a program: the duals run
+          ASSERT_TRUE(envelope.program()->CompileNow()) << envelope.program()->runner();
           ++laws;
           for (int trial = 0; trial < 30; ++trial) {
             std::vector<double> x(static_cast<size_t>(n)), theta = {u(rng), u(rng)};
@@ -80,6 +81,8 @@ TEST_P(DecayEnvelopeProgramTest, CompiledGivesTheDualsResultsOnEveryBranch) {
       }
     }
   }
+  EXPECT_EQ(laws == 0, n == 1) << "n = 1 keeps no program";
+  EXPECT_GE(laws, n == 1 ? 0 : 8) << "at n ≥ 2 every sappc reading keeps a program";
   unsetenv("PPCBED_CACHE_DIR");
   std::filesystem::remove_all(cache);
 }
