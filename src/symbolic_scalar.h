@@ -9,8 +9,10 @@
 // −(−x) = x, and operations on constants done at once (by the same double operation). Equal
 // operations on equal operands are one node (a·b and b·a too: IEEE + and · commute). So a
 // program gives the double code's results bit for bit, up to the sign of a zero and the
-// values a non-finite operand would have spread. Nested duals repeat each mixed partial and
-// carry many derivatives that are identically zero; the recording keeps one node for each.
+// values a non-finite operand or a zero divisor would have spread (x·0 with x = ∞, 0/x with
+// x = 0). Nested duals repeat each mixed partial and carry many derivatives that are
+// identically zero; the recording keeps one node for each. Branches are written as Select()
+// on comparisons (dual.h), which record both sides.
 //
 // A graph is made current for its thread by SymbolicGraph::Scope; a Sym is an index into it.
 #pragma once
