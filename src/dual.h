@@ -12,6 +12,7 @@
 
 #include <array>
 #include <cmath>
+#include <type_traits>
 
 namespace ppcbed {
 
@@ -194,6 +195,25 @@ template <class T, int N>
 Dual<T, N> abs(const Dual<T, N>& x) {
   using std::abs;
   return Chain(x, abs(x.v), Sign(x.v));
+}
+
+// x·c and x − c for a coefficient c one or more nesting levels below x (a double, or the
+// recorded scalar at the bottom): a double by the mixed rules above, anything else lifted.
+template <class T, class C>
+T TimesCoefficient(const T& x, const C& c) {
+  if constexpr (std::is_same_v<C, double>) {
+    return x * c;
+  } else {
+    return x * T(c);
+  }
+}
+template <class T, class C>
+T MinusCoefficient(const T& x, const C& c) {
+  if constexpr (std::is_same_v<C, double>) {
+    return x - c;
+  } else {
+    return x - T(c);
+  }
 }
 
 // Branch-free comparisons of the bottom values, and a selection by one: a branch written this

@@ -41,16 +41,6 @@ struct Context {
   int n;
 };
 
-// x·c for a coefficient c one or more nesting levels below x.
-template <class T, class C>
-T TimesCoefficient(const T& x, const C& c) {
-  if constexpr (std::is_same_v<C, double>) {
-    return x * c;
-  } else {
-    return x * T(c);
-  }
-}
-
 // The k-th derivative of a signal at shift s: Σ_{j≥k} c_j s^{j−k}/(j−k)!.
 template <class T, class C>
 T Shifted(const std::array<C, kMaxPlantOrder + 1>& c, int k, int n, const T& s) {

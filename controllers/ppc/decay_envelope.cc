@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-#include <type_traits>
 
 #include "dual.h"
 #include "ppc/funnel_math.h"
@@ -20,24 +19,6 @@ inline Sym Coefficient(const Sym& x, int, int) { return x; }
 template <class T>
 auto Coefficient(const Dual<T, 1>& x, int values, int derivatives) {
   return values > 0 ? Coefficient(x.v, values - 1, derivatives) : Coefficient(x.d[0], 0, derivatives - 1);
-}
-
-// x·c for a coefficient c one or more nesting levels below x (as backstepping_recursion.cc).
-template <class T, class C>
-T Times(const T& x, const C& c) {
-  if constexpr (std::is_same_v<C, double>) {
-    return x * c;
-  } else {
-    return x * T(c);
-  }
-}
-template <class T, class C>
-T Minus(const T& x, const C& c) {
-  if constexpr (std::is_same_v<C, double>) {
-    return x - c;
-  } else {
-    return x - T(c);
-  }
 }
 
 }  // namespace
@@ -77,7 +58,8 @@ DecayEnvelope::Flow<T> DecayEnvelope::Field(const Flow<T>& w, const Inputs<C>& i
     T unknown(0.0);
     const std::vector<Expression>& entries = phi_[static_cast<size_t>(k)].entries();
     for (size_t j = 0; j < entries.size(); ++j) {
-      if (!entries[j].IsZero()) unknown = unknown + Times(entries[j].Evaluate<T>(w.data()), in.theta_hat[j]);
+      if (entries[j].IsZero()) continue;
+      unknown = unknown + TimesCoefficient(entries[j].Evaluate<T>(w.data()), in.theta_hat[j]);
     }
     f[k] = w[k + 1] + unknown;
   }
@@ -85,19 +67,19 @@ DecayEnvelope::Flow<T> DecayEnvelope::Field(const Flow<T>& w, const Inputs<C>& i
   f[kTime] = T(1.0);
   if (!law_.adaptive) return f;
   // y_d along t: its Taylor polynomial about the update time, exact in every derivative used.
-  const T tau = Minus(w[kTime], in.t);
+  const T tau = MinusCoefficient(w[kTime], in.t);
   T yd(0.0), power(1.0);
   double factorial = 1.0;
   for (int j = 0; j <= n_; ++j) {
     if (j > 0) factorial *= j;
-    yd = yd + Times(power, in.yd[j] / factorial);
+    yd = yd + TimesCoefficient(power, in.yd[j] / factorial);
     power = power * tau;
   }
   const T e = w[0] - yd;
   const T abs_e = Select(LessEqual(0.0, e), e, -e);
   const T psi = Psi(w);
   const T P = PerformanceI(psi, a_);
-  const T p = PerformanceI(Times(psi, in.s0), a_);
+  const T p = PerformanceI(TimesCoefficient(psi, in.s0), a_);
   const std::array<T, 2> law = DeltaLaw(abs_e, p, P);
   const T delta_dot = law[0] + law[1] * w[kDelta];
   f[kDelta] = law_.model_delta_derivatives ? delta_dot : DropDerivatives(delta_dot);
@@ -118,14 +100,14 @@ auto DecayEnvelope::NestedBeta(const Flow<T>& w, const Inputs<C>& in) const {
 }
 
 template <int Depth, class C>
-DecayEnvelope::Result<C> DecayEnvelope::AtDepth(const Inputs<C>& in) const {
+BasicEnvelope<C> DecayEnvelope::AtDepth(const Inputs<C>& in) const {
   using std::abs;
   Flow<C> w{};
   for (int k = 0; k < n_; ++k) w[k] = in.x[k];
   w[kDelta] = in.delta;
   w[kPsi] = in.psi;
   w[kTime] = in.t;
-  Result<C> out;
+  BasicEnvelope<C> out;
   out.psi = Psi(w);
   out.P = PerformanceI(out.psi, a_);
   out.abs_e = abs(in.x[0] - in.yd[0]);
@@ -142,7 +124,7 @@ DecayEnvelope::Result<C> DecayEnvelope::AtDepth(const Inputs<C>& in) const {
 }
 
 template <class C>
-DecayEnvelope::Result<C> DecayEnvelope::Compute(const Inputs<C>& in) const {
+BasicEnvelope<C> DecayEnvelope::Compute(const Inputs<C>& in) const {
   static_assert(kMaxPlantOrder == 4, "add the cases below");
   switch (n_) {
     case 1: return AtDepth<1>(in);
@@ -152,8 +134,7 @@ DecayEnvelope::Result<C> DecayEnvelope::Compute(const Inputs<C>& in) const {
   }
 }
 
-// Program inputs: t, δ, Ψ, s0, x1 … xn, θ̂ (r), y_d^(0 … n); outputs: the Envelope's fields in
-// its order, then β^(0 … n).
+// Program inputs: t, δ, Ψ, s0, x1 … xn, θ̂ (r), y_d^(0 … n); outputs: Scalars(), then β^(0 … n).
 StraightLineProgram DecayEnvelope::Record() const {
   SymbolicGraph graph;
   const SymbolicGraph::Scope scope(&graph);
@@ -168,25 +149,15 @@ StraightLineProgram DecayEnvelope::Record() const {
   for (int k = 0; k <= n_; ++k) in.yd[static_cast<size_t>(k)] = graph.Input();
   in.x = x.data();
   in.theta_hat = theta.data();
-  const Result<Sym> r = Compute(in);
-  std::vector<Sym> outputs = {r.psi, r.P, r.p, r.abs_e, r.delta_gain, r.delta_rate, r.psi_dot};
+  BasicEnvelope<Sym> r = Compute(in);
+  std::vector<Sym> outputs;
+  for (Sym* scalar : r.Scalars()) outputs.push_back(*scalar);
   outputs.insert(outputs.end(), r.beta.begin(), r.beta.begin() + n_ + 1);
   return StraightLineProgram(graph, outputs);
 }
 
 Envelope DecayEnvelope::EvaluateByDuals(const EnvelopeInput& e) const {
-  Inputs<double> in{e.t, e.delta, e.psi, e.s0, e.x, e.theta_hat, e.yd};
-  const Result<double> r = Compute(in);
-  Envelope out;
-  out.psi = r.psi;
-  out.P = r.P;
-  out.p = r.p;
-  out.abs_e = r.abs_e;
-  out.delta_gain = r.delta_gain;
-  out.delta_rate = r.delta_rate;
-  out.psi_dot = r.psi_dot;
-  out.beta = r.beta;
-  return out;
+  return Compute(Inputs<double>{e.t, e.delta, e.psi, e.s0, e.x, e.theta_hat, e.yd});
 }
 
 Envelope DecayEnvelope::Evaluate(const EnvelopeInput& e) const {
@@ -200,17 +171,12 @@ Envelope DecayEnvelope::Evaluate(const EnvelopeInput& e) const {
   p = std::copy(e.x, e.x + n_, p);
   p = std::copy(e.theta_hat, e.theta_hat + r_, p);
   std::copy(e.yd.begin(), e.yd.begin() + n_ + 1, p);
-  std::array<double, 7 + kMaxPlantOrder + 1> o;
+  std::array<double, 7 + kMaxPlantOrder + 1> o;  // Scalars(), then β
   if (!program_->RunCompiled(inputs.data(), o.data())) return EvaluateByDuals(e);
   Envelope out;
-  out.psi = o[0];
-  out.P = o[1];
-  out.p = o[2];
-  out.abs_e = o[3];
-  out.delta_gain = o[4];
-  out.delta_rate = o[5];
-  out.psi_dot = o[6];
-  std::copy(o.begin() + 7, o.begin() + 7 + n_ + 1, out.beta.begin());
+  const double* next = o.data();
+  for (double* scalar : out.Scalars()) *scalar = *next++;
+  std::copy(next, next + n_ + 1, out.beta.begin());
   return out;
 }
 

@@ -43,14 +43,20 @@ struct EnvelopeInput {
   std::array<double, kMaxPlantOrder + 1> yd{};  // y_d^(k), k = 0 … n
 };
 
-struct Envelope {
-  double psi = 1.0, P = INFINITY, p = INFINITY;
-  double abs_e = 0.0;
+// At scalar T: double for callers, Sym when the envelope is recorded.
+template <class T>
+struct BasicEnvelope {
+  T psi = 1.0, P = INFINITY, p = INFINITY;
+  T abs_e = 0.0;
   // δ̇ = gain + rate·δ; rate ≠ 0 only in (16)'s Δ2 case (the loop may step it exactly).
-  double delta_gain = 0.0, delta_rate = 0.0;
-  double psi_dot = 0.0;  // rate form
-  std::array<double, kMaxPlantOrder + 1> beta{};  // β^(k), k = 0 … n
+  T delta_gain = 0.0, delta_rate = 0.0;
+  T psi_dot = 0.0;  // rate form
+  std::array<T, kMaxPlantOrder + 1> beta{};  // β^(k), k = 0 … n
+
+  // The scalar fields in one order: the recorded program's outputs, before β^(0 … n).
+  std::array<T*, 7> Scalars() { return {&psi, &P, &p, &abs_e, &delta_gain, &delta_rate, &psi_dot}; }
 };
+using Envelope = BasicEnvelope<double>;
 
 class DecayEnvelope {
  public:
@@ -81,11 +87,6 @@ class DecayEnvelope {
   using Flow = std::array<T, kMaxPlantOrder + 3>;
 
  private:
-  template <class T>
-  struct Result {  // Envelope at scalar T
-    T psi = 1.0, P = INFINITY, p = INFINITY, abs_e = 0.0, delta_gain = 0.0, delta_rate = 0.0, psi_dot = 0.0;
-    std::array<T, kMaxPlantOrder + 1> beta{};
-  };
   // δ̇ of the law split as gain + rate·δ at |e|, p, P (doubles, duals or recorded).
   template <class T>
   std::array<T, 2> DeltaLaw(const T& abs_e, const T& p, const T& P) const;
@@ -94,9 +95,9 @@ class DecayEnvelope {
   template <class T>
   T Psi(const Flow<T>& w) const;
   template <int Depth, class C>
-  Result<C> AtDepth(const Inputs<C>& in) const;
+  BasicEnvelope<C> AtDepth(const Inputs<C>& in) const;
   template <class C>
-  Result<C> Compute(const Inputs<C>& in) const;
+  BasicEnvelope<C> Compute(const Inputs<C>& in) const;
   template <int Depth, class T, class C>
   auto NestedBeta(const Flow<T>& w, const Inputs<C>& in) const;
   StraightLineProgram Record() const;
