@@ -1,90 +1,94 @@
 #include "background_trace_sink.h"
 
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
 namespace ppcbed {
 
 BackgroundTraceSink::~BackgroundTraceSink() {
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    closing_ = true;
-    queued_.clear();
-  }
-  changed_.notify_all();
-  if (worker_.joinable()) worker_.join();
+  if (!worker_.joinable()) return;
+  Close(Stop::kNow);
+  worker_.join();
 }
 
 void BackgroundTraceSink::Begin(const OutputLayout& columns) {
   downstream_->Begin(columns);
   columns_ = static_cast<size_t>(columns.size());
-  block_.reserve(kRowsPerBlock * columns_);
+  ring_.assign(kRingRows * columns_, 0.0);
   worker_ = std::thread([this] { Work(); });
 }
 
 void BackgroundTraceSink::RethrowFailure() {
-  std::lock_guard<std::mutex> lock(mutex_);
-  if (failure_) std::rethrow_exception(failure_);
+  if (failed_.load(std::memory_order_acquire)) std::rethrow_exception(failure_);
 }
 
 void BackgroundTraceSink::Row(const std::vector<double>& values) {
-  block_.insert(block_.end(), values.begin(), values.end());
-  if (block_.size() >= kRowsPerBlock * columns_) Submit();
+  if (values.size() != columns_ || !worker_.joinable()) {
+    throw std::logic_error("trace row of " + std::to_string(values.size()) + " values for " +
+                           std::to_string(columns_) + " columns (or a row before Begin)");
+  }
+  RethrowFailure();
+  const size_t head = head_.load(std::memory_order_relaxed);
+  while (head - tail_seen_ == kRingRows) {  // full: wait for the worker
+    tail_seen_ = tail_.load(std::memory_order_acquire);
+    if (head - tail_seen_ < kRingRows) break;
+    RethrowFailure();
+    std::this_thread::sleep_for(kFullWait);
+  }
+  std::copy(values.begin(), values.end(), ring_.begin() + static_cast<std::ptrdiff_t>((head % kRingRows) * columns_));
+  head_.store(head + 1, std::memory_order_release);
 }
 
-void BackgroundTraceSink::Submit() {
-  std::unique_lock<std::mutex> lock(mutex_);
-  changed_.wait(lock, [&] { return queued_.size() < kMaxQueuedBlocks || failure_; });
-  if (failure_) std::rethrow_exception(failure_);
-  queued_.push_back(std::move(block_));
-  block_.clear();
-  if (!spare_.empty()) {
-    block_ = std::move(spare_.front());
-    spare_.pop_front();
-    block_.clear();
+size_t BackgroundTraceSink::HandOn(size_t from, size_t to, std::vector<double>* row) {
+  for (size_t k = from; k < to; ++k) {
+    const auto first = ring_.begin() + static_cast<std::ptrdiff_t>((k % kRingRows) * columns_);
+    std::copy(first, first + static_cast<std::ptrdiff_t>(columns_), row->begin());
+    downstream_->Row(*row);
   }
-  block_.reserve(kRowsPerBlock * columns_);
-  lock.unlock();
-  changed_.notify_all();
+  return to;
 }
 
 void BackgroundTraceSink::Work() {
   std::vector<double> row(columns_);
+  size_t tail = 0;
   for (;;) {
-    std::vector<double> block;
+    Stop stop;
     {
-      std::unique_lock<std::mutex> lock(mutex_);
-      changed_.wait(lock, [&] { return !queued_.empty() || closing_; });
-      if (queued_.empty()) return;  // closing, everything written
-      block = std::move(queued_.front());
-      queued_.pop_front();
-    }
-    changed_.notify_all();
-    try {
-      for (size_t start = 0; start < block.size(); start += columns_) {
-        std::copy(block.begin() + static_cast<std::ptrdiff_t>(start),
-                  block.begin() + static_cast<std::ptrdiff_t>(start + columns_), row.begin());
-        downstream_->Row(row);
-      }
-    } catch (...) {
       std::lock_guard<std::mutex> lock(mutex_);
+      stop = stop_;
+    }
+    if (stop == Stop::kNow) return;
+    // Read after stop_: when the simulation said "after the last row", head_ holds that row.
+    const size_t head = head_.load(std::memory_order_acquire);
+    if (head == tail) {
+      if (stop == Stop::kAfterLastRow) return;
+      std::unique_lock<std::mutex> lock(mutex_);
+      wake_.wait_for(lock, kPoll, [&] { return stop_ != Stop::kNo; });
+      continue;
+    }
+    try {
+      tail = HandOn(tail, head, &row);
+    } catch (...) {
       failure_ = std::current_exception();
-      queued_.clear();
-      changed_.notify_all();
+      failed_.store(true, std::memory_order_release);
       return;
     }
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (spare_.size() < 2) spare_.push_back(std::move(block));
+    tail_.store(tail, std::memory_order_release);
   }
+}
+
+void BackgroundTraceSink::Close(Stop how) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = how;
+  }
+  wake_.notify_all();
 }
 
 void BackgroundTraceSink::Finish() {
   if (!worker_.joinable()) return;  // never begun
-  if (!block_.empty()) {
-    Submit();
-  }
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    closing_ = true;
-  }
-  changed_.notify_all();
+  Close(Stop::kAfterLastRow);
   worker_.join();
   RethrowFailure();
 }

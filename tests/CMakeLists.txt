@@ -32,6 +32,7 @@ ppcbed_test(core_tests
   src/actuator_channel_test.cc
   src/parameter_change_test.cc
   src/yardstick_test.cc
+  src/background_trace_sink_test.cc
 )
 ppcbed_test(run_tests
   run/scenario_test.cc
