@@ -30,6 +30,7 @@ enum class Mode { kOff, kWhenItPays, kNow };
 
 struct TieredProgram::Entry {
   std::string source, key;  // key: the hash of source, compiler and flags
+  std::vector<std::string> flags;
   Mode mode = Mode::kWhenItPays;  // PPCBED_COMPILE when the entry was made
   std::atomic<Tier> tier{Tier::kInterpreting};
   std::atomic<long long> work{0};  // operations interpreted so far, in this process
@@ -41,7 +42,19 @@ struct TieredProgram::Entry {
 namespace {
 
 constexpr const char* kFunctionName = "ppcbed_program";
-const std::vector<std::string> kFlags = {"-x", "c", "-O2", "-ffp-contract=off", "-fno-fast-math", "-fPIC", "-shared"};
+// Programs from this size on are compiled for size: the n = 4 recursion (1508 operations,
+// 18 kB of code at -O2) is fetched again after every mj_step has evicted it, and -Os made
+// the flexible joint's closed loop 110 ns an update faster (4240 -> 4130 ns); at 134-480
+// operations it made no difference beyond ±20 ns, so they keep -O2.
+constexpr int kCompileForSizeFrom = 1000;
+
+// -fno-math-errno: the program never reads errno, and without it sqrt is one instruction
+// (correctly rounded either way) and unused math calls can be dropped; -ffp-contract=off and
+// -fno-fast-math keep every operation as written.
+std::vector<std::string> Flags(int operations) {
+  return {"-x", "c", operations >= kCompileForSizeFrom ? "-Os" : "-O2", "-ffp-contract=off", "-fno-fast-math",
+          "-fno-math-errno", "-fPIC", "-shared"};
+}
 
 Mode CompileMode() {
   const char* value = std::getenv("PPCBED_COMPILE");
@@ -80,9 +93,10 @@ std::string Load(const fs::path& object, ProgramFunction* function) {
 }
 
 // Runs the compiler on `c_file` into `object`; "" or why it failed (its first lines).
-std::string RunCompiler(const fs::path& c_file, const fs::path& object, const fs::path& log) {
+std::string RunCompiler(const std::vector<std::string>& flags, const fs::path& c_file, const fs::path& object,
+                        const fs::path& log) {
   std::vector<std::string> args = {Compiler()};
-  args.insert(args.end(), kFlags.begin(), kFlags.end());
+  args.insert(args.end(), flags.begin(), flags.end());
   args.insert(args.end(), {"-o", object.string(), c_file.string(), "-lm"});
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
@@ -118,7 +132,7 @@ std::string CompileAndLoad(const TieredProgram::Entry& e, ProgramFunction* funct
   const fs::path c_file = unique.str() + ".c", temporary = unique.str() + ".so", log = unique.str() + ".log";
   std::ofstream(c_file) << e.source;
   if (!fs::exists(c_file, error)) return "cannot write " + c_file.string();
-  const std::string failed = RunCompiler(c_file, temporary, log);
+  const std::string failed = RunCompiler(e.flags, c_file, temporary, log);
   fs::remove(c_file, error);
   fs::remove(log, error);
   if (!failed.empty()) {
@@ -139,18 +153,20 @@ bool SameBits(const double* a, const double* b, int n) {
   return true;
 }
 
-std::shared_ptr<TieredProgram::Entry> EntryFor(const std::string& source) {
+std::shared_ptr<TieredProgram::Entry> EntryFor(const std::string& source, int operations) {
   static std::mutex mutex;
   static std::unordered_map<std::string, std::shared_ptr<TieredProgram::Entry>> entries;
-  std::string flags;
-  for (const std::string& f : kFlags) flags += " " + f;
-  const std::string key = Hash(source + "\n" + Compiler() + flags);
+  const std::vector<std::string> flags = Flags(operations);
+  std::string flag_text;
+  for (const std::string& f : flags) flag_text += " " + f;
+  const std::string key = Hash(source + "\n" + Compiler() + flag_text);
   std::lock_guard<std::mutex> lock(mutex);
   std::shared_ptr<TieredProgram::Entry>& e = entries[key];
   if (e && e->source == source) return e;
   auto fresh = std::make_shared<TieredProgram::Entry>();
   fresh->source = source;
   fresh->key = key;
+  fresh->flags = flags;
   fresh->mode = CompileMode();
   if (!e) e = fresh;  // (a hash collision keeps its own entry, unshared)
   // An object an earlier process compiled is loaded at once.
@@ -167,7 +183,7 @@ std::shared_ptr<TieredProgram::Entry> EntryFor(const std::string& source) {
 
 TieredProgram::TieredProgram(StraightLineProgram program)
     : program_(std::make_shared<const StraightLineProgram>(std::move(program))),
-      entry_(EntryFor(program_->CSource(kFunctionName))) {}
+      entry_(EntryFor(program_->CSource(kFunctionName), program_->operations())) {}
 
 bool TieredProgram::CompileNow() const {
   std::lock_guard<std::mutex> lock(entry_->mutex);

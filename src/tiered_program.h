@@ -3,12 +3,13 @@
 // the program's C source (StraightLineProgram::CSource) is compiled by the C compiler this
 // build was made with into a shared object, loaded, and run from then on.
 //
-// - Exactness: the compiler is run with -O2 -ffp-contract=off (no fused multiply-add, no
-//   reassociation), so the compiled program gives the interpreter's results bit for bit. The
+// - Exactness: the compiler is run with -ffp-contract=off -fno-fast-math (no fused
+//   multiply-add, no reassociation; -O2, or -Os for programs of 1000 operations and more), so
+//   the compiled program gives the interpreter's results bit for bit. The
 //   first compiled run is checked against the interpreter on the same inputs; a difference
 //   (a compiler set to fast math, say) keeps the interpreter and says so in runner().
 // - Cache: a compiled object is kept in the cache folder under the hash of its source and
-//   compiler, so later processes load it at once: $PPCBED_CACHE_DIR, else
+//   compiler and flags, so later processes load it at once: $PPCBED_CACHE_DIR, else
 //   $XDG_CACHE_HOME/ppcbed, else $HOME/.cache/ppcbed. Objects are written under a temporary
 //   name and renamed, so concurrent processes never load a partial one.
 // - Control: PPCBED_COMPILE=off never compiles; PPCBED_COMPILE=now compiles at the first run;
