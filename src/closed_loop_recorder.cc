@@ -133,7 +133,11 @@ void ClosedLoopRecorder::Record(double t, const Eigen::VectorXd& x, const Eigen:
   row_[c++] = u;
   for (Eigen::Index i = 0; i < signals.size(); ++i) row_[c++] = signals[i];
   RunMetrics& m = metrics_;
-  if (trace_ != nullptr && m.control_updates % options_.trace_every == 0) trace_->Row(row_);
+  // Every trace_every-th row, counted down: a 64-bit division per update costs ~15 ns.
+  if (trace_ != nullptr && --rows_to_trace_ == 0) {
+    trace_->Row(row_);
+    rows_to_trace_ = options_.trace_every;
+  }
 
   ++m.control_updates;
   m.peak_abs_u = std::max(m.peak_abs_u, std::abs(u));

@@ -63,6 +63,7 @@ class ClosedLoopRecorder {
   RunMetrics metrics_;
   Yardstick yardstick_;
   std::vector<double> row_;
+  long rows_to_trace_ = 1;  // rows until the next one goes to the trace (the first does)
   long saturated_ = 0;
   double last_outside_band_ = -1.0;  // time of the last row with |e| > band
   double last_e_ = 0.0;
