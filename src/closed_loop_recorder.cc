@@ -8,11 +8,16 @@
 namespace ppcbed {
 namespace {
 
-// First entry that is not finite or exceeds the limit, as (name, value).
-bool FindBad(const Eigen::VectorXd& values, const OutputLayout& layout, double limit, std::string* name,
+// The first entry that is NaN (with `infinite_too`: not finite), as (name, value). A pass
+// without branches first: every update checks, and almost none finds one.
+bool FindBad(const Eigen::VectorXd& values, const OutputLayout& layout, bool infinite_too, std::string* name,
              double* value) {
+  const auto bad = [infinite_too](double x) { return infinite_too ? !std::isfinite(x) : std::isnan(x); };
+  bool any = false;
+  for (Eigen::Index i = 0; i < values.size(); ++i) any |= bad(values[i]);
+  if (!any) return false;
   for (Eigen::Index i = 0; i < values.size(); ++i) {
-    if (!std::isfinite(values[i]) || std::abs(values[i]) > limit) {
+    if (bad(values[i])) {
       *name = layout[static_cast<int>(i)].name;
       *value = values[i];
       return true;
@@ -92,11 +97,13 @@ bool ClosedLoopRecorder::OutputOk(double t, double e, const ControlOutput& out) 
     End(RunStatus::kDiverged, t, "v", out.v, "commanded input is not finite");
     return false;
   }
-  if (FindBad(out.signals, signals_, INFINITY, &bad_name_, &bad_value_) && !std::isinf(bad_value_)) {
+  // An infinite signal is the law's own (P = ∞ at t = 0); a NaN one ends the run, wherever
+  // it stands among them.
+  if (FindBad(out.signals, signals_, false, &bad_name_, &bad_value_)) {
     End(RunStatus::kDiverged, t, bad_name_, bad_value_, "controller signal is NaN");
     return false;
   }
-  if (FindBad(out.state_dot, internal_, INFINITY, &bad_name_, &bad_value_)) {
+  if (FindBad(out.state_dot, internal_, true, &bad_name_, &bad_value_)) {
     End(RunStatus::kDiverged, t, bad_name_ + " derivative", bad_value_, "controller state derivative is not finite");
     return false;
   }

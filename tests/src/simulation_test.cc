@@ -165,6 +165,35 @@ TEST(SimulationTest, NonFiniteCommandIsDivergence) {
   EXPECT_EQ(sink.rows.size(), 50u);
 }
 
+// Signals: P = ∞ first (the law's own value at t = 0), then a signal that turns NaN at t = 0.3.
+class NanBehindInfinity final : public Controller {
+ public:
+  NanBehindInfinity() {
+    signals_.Add(OutputRole::kFunnel, "[x1]");
+    signals_.Add("gain", "-");
+  }
+  std::string name() const override { return "nan_behind_infinity"; }
+  Eigen::VectorXd InitialState(const ControlContext&) const override { return Eigen::VectorXd(); }
+  void Evaluate(const ControlContext& c, const Eigen::VectorXd&, ControlOutput* out) const override {
+    out->v = 0.0;
+    out->signals[0] = INFINITY;
+    out->signals[1] = c.t >= 0.3 ? NAN : 1.0;
+  }
+};
+
+// An infinite signal is allowed, and must not hide a NaN one after it (it used to: the check
+// stopped at the first non-finite signal).
+TEST(SimulationTest, NanSignalBehindAnInfiniteOneIsDivergence) {
+  DoubleIntegrator plant(0.01);
+  NanBehindInfinity controller;
+  testing::TraceCapture sink;
+  const RunMetrics m = Simulate(plant, controller, Options(1.0, 0.01), &sink);
+  EXPECT_EQ(m.status, RunStatus::kDiverged);
+  EXPECT_EQ(m.failure_signal, "gain");
+  EXPECT_NEAR(*m.failure_time, 0.3, 1e-12);
+  EXPECT_EQ(sink.rows.size(), 30u);
+}
+
 TEST(SimulationTest, StopRequestEndsAsInterrupted) {
   DoubleIntegrator plant(0.01);
   ScriptedController controller;
