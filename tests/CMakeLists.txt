@@ -58,6 +58,7 @@ ppcbed_test(controllers_tests
   controllers/backstepping_recursion_test.cc
   controllers/decay_envelope_test.cc
   controllers/ppc_backstepping_test.cc
+  controllers/gamma_product_test.cc
   controllers/lyapunov_identity_test.cc
   controllers/theorem1_test.cc
 )

@@ -6,6 +6,7 @@
 
 #include "config_error.h"
 #include "ppc/funnel_math.h"
+#include "ppc/gamma_product.h"
 
 namespace ppcbed::ppc {
 namespace {
@@ -198,7 +199,7 @@ ParameterVector PpcBackstepping::Project(Eigen::Ref<const Eigen::VectorXd> theta
   const double outward = theta.dot(gamma_tau);  // ∇𝒫ᵀΓτ / 2 for 𝒫 = ‖θ̂‖² − θM²
   if (theta.squaredNorm() < bound2 || outward <= 0) return gamma_tau;
   ParameterVector gamma_theta(theta.size());
-  gamma_theta.noalias() = params_.gamma * theta;
+  GammaTimes(params_.gamma, theta.data(), gamma_theta.data());
   return gamma_tau - gamma_theta * (outward / theta.dot(gamma_theta));
 }
 
@@ -244,7 +245,7 @@ void PpcBackstepping::Evaluate(const ControlContext& c, const Eigen::VectorXd& s
   const Eigen::Map<const Eigen::VectorXd> tau(f.tau.data(), r_);
   // Fixed-capacity vectors: no allocation per update (the same products as VectorXd's).
   ParameterVector gamma_tau(r_);
-  gamma_tau.noalias() = p.gamma * tau;
+  GammaTimes(p.gamma, tau.data(), gamma_tau.data());
   const ParameterVector theta_dot = f.violated ? ParameterVector::Zero(r_) : Project(theta, gamma_tau);
   // θ̂̇ in v's term ∂α_{n−1}/∂θ̂·θ̂̇: the update as integrated, or Γτn as Table II prints it.
   const ParameterVector& theta_dot_in_v = p.adaptation_term == AdaptationTerm::kProjected ? theta_dot : gamma_tau;
