@@ -222,29 +222,30 @@ T MinusCoefficient(const T& x, const C& c) {
 inline bool LessEqual(double a, double b) { return a <= b; }
 inline bool Less(double a, double b) { return a < b; }
 inline bool IsFinite(double x) { return std::isfinite(x); }
-template <class T, int N>
-auto LessEqual(const Dual<T, N>& a, const Dual<T, N>& b) {
-  return LessEqual(a.v, b.v);
+
+// One nesting level down: a dual's value, anything else as it is.
+template <class T>
+const T& Lower(const T& x) {
+  return x;
 }
 template <class T, int N>
-auto LessEqual(const Dual<T, N>& a, double b) {
-  return LessEqual(a.v, b);
+const T& Lower(const Dual<T, N>& x) {
+  return x.v;
 }
+template <class T>
+inline constexpr bool kIsDual = false;
 template <class T, int N>
-auto LessEqual(double a, const Dual<T, N>& b) {
-  return LessEqual(a, b.v);
+inline constexpr bool kIsDual<Dual<T, N>> = true;
+
+// With a dual on either side, a comparison looks one level down, and so on to the bottom
+// doubles (or to recorded scalars, which keep it).
+template <class A, class B, class = std::enable_if_t<kIsDual<A> || kIsDual<B>>>
+auto LessEqual(const A& a, const B& b) {
+  return LessEqual(Lower(a), Lower(b));
 }
-template <class T, int N>
-auto Less(const Dual<T, N>& a, const Dual<T, N>& b) {
-  return Less(a.v, b.v);
-}
-template <class T, int N>
-auto Less(const Dual<T, N>& a, double b) {
-  return Less(a.v, b);
-}
-template <class T, int N>
-auto Less(double a, const Dual<T, N>& b) {
-  return Less(a, b.v);
+template <class A, class B, class = std::enable_if_t<kIsDual<A> || kIsDual<B>>>
+auto Less(const A& a, const B& b) {
+  return Less(Lower(a), Lower(b));
 }
 template <class T, int N>
 auto IsFinite(const Dual<T, N>& x) {
