@@ -162,7 +162,6 @@ void ClosedLoopRecorder::Record(double t, const Eigen::VectorXd& x, const Eigen:
     }
   }
   last_e_ = e;
-  last_signals_ = signals;  // named only in Finish: no string work per row
 }
 
 void ClosedLoopRecorder::End(RunStatus status, double t, const std::string& signal, double value,
@@ -191,10 +190,11 @@ RunMetrics ClosedLoopRecorder::Finish(bool completed, double end_time, double e_
   m.saturated_fraction = m.control_updates > 0 ? static_cast<double>(saturated_) / m.control_updates : 0.0;
   yardstick_.Finish(completed, m.end_time, completed ? e_end : last_e_, &m);
   m.warnings = std::move(warnings);
+  // The last row's signals, named only here: no copy and no string work per update.
   m.final_signals.clear();
-  for (Eigen::Index i = 0; i < last_signals_.size(); ++i) {
-    const OutputInfo& info = signals_[static_cast<int>(i)];
-    m.final_signals.push_back({info.name, info.role, last_signals_[i]});
+  const size_t first_signal = row_.size() - static_cast<size_t>(signals_.size());
+  for (int i = 0; m.control_updates > 0 && i < signals_.size(); ++i) {
+    m.final_signals.push_back({signals_[i].name, signals_[i].role, row_[first_signal + static_cast<size_t>(i)]});
   }
   return m;
 }

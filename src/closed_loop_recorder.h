@@ -62,12 +62,11 @@ class ClosedLoopRecorder {
   double narrowest_P_ = INFINITY;       // min P so far
   RunMetrics metrics_;
   Yardstick yardstick_;
-  std::vector<double> row_;
+  std::vector<double> row_;  // the last row recorded (Finish reads its signals)
   long rows_to_trace_ = 1;  // rows until the next one goes to the trace (the first does)
   long saturated_ = 0;
   double last_outside_band_ = -1.0;  // time of the last row with |e| > band
   double last_e_ = 0.0;
-  Eigen::VectorXd last_signals_;
   std::string bad_name_;
   double bad_value_ = 0.0;
 };

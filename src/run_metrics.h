@@ -57,7 +57,7 @@ struct RunMetrics {
     OutputRole role;
     double value;
   };
-  std::vector<FinalSignal> final_signals;  // controller signals, last row
+  std::vector<FinalSignal> final_signals;  // controller signals at the last update
 };
 
 // The final value of the controller signal with `role` (e.g. kDecayRate), NaN if none.

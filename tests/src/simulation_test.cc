@@ -205,6 +205,29 @@ TEST(SimulationTest, StopRequestEndsAsInterrupted) {
   EXPECT_EQ(m.control_updates, 0);
 }
 
+// summary.json's final_signals are the last update's, named, whether or not that update's row
+// went to a thinned trace; a run stopped before its first update has none.
+TEST(SimulationTest, FinalSignalsAreTheLastUpdatesOnes) {
+  DoubleIntegrator plant(0.01);
+  ScriptedController controller;
+  controller.funnel_width = 5.0;
+  SimulationOptions options = Options(1.0, 0.01);
+  options.trace_every = 7;  // the 100th update (k = 99) is not a traced row
+  testing::TraceCapture sink;
+  const RunMetrics m = Simulate(plant, controller, options, &sink);
+  ASSERT_EQ(m.control_updates, 100);
+  ASSERT_EQ(m.final_signals.size(), 2u);
+  EXPECT_EQ(m.final_signals[0].name, "clock");
+  EXPECT_NEAR(m.final_signals[0].value, 0.99, 1e-12);  // s at t_99, s' = 1
+  EXPECT_EQ(m.final_signals[1].role, OutputRole::kFunnel);
+  EXPECT_EQ(m.final_signals[1].value, 5.0);
+  EXPECT_NEAR(sink.rows.back()[0], 0.98, 1e-12);  // the last traced row is k = 98
+
+  std::atomic<bool> stop{true};
+  options.stop = &stop;
+  EXPECT_TRUE(Simulate(plant, controller, options, nullptr).final_signals.empty());
+}
+
 // A state declared linear in itself is stepped exactly over the period (with its b held):
 // s_k = s∞ + (1 − s∞)·e^{a k T}, s∞ = −b/a, even where forward Euler (|aT| = 3 > 2) would
 // oscillate with growing amplitude and change sign.
