@@ -15,12 +15,12 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
-# OpenCV from Debian's light component packages (libopencv-{core,imgproc,imgcodecs,videoio}-dev),
-# which ship no OpenCVConfig.cmake; libopencv-dev would pull Qt, VTK and MPI.
+# OpenCV from Debian's light component packages (libopencv-{core,imgproc,videoio}-dev), which
+# ship no OpenCVConfig.cmake; libopencv-dev would pull Qt, VTK and MPI. videoio is linked by the
+# video module and the video tests only (render/CMakeLists.txt).
 find_path(OPENCV_INCLUDE_DIR opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)
-foreach(component core imgproc imgcodecs videoio)
+foreach(component core imgproc videoio)
   find_library(OPENCV_${component}_LIBRARY opencv_${component} REQUIRED)
-  list(APPEND OPENCV_LIBRARIES ${OPENCV_${component}_LIBRARY})
 endforeach()
 
 set(PPCBED_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)

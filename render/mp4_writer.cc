@@ -1,10 +1,9 @@
 #include "mp4_writer.h"
 
-#include <opencv2/videoio.hpp>
-
 #include <filesystem>
 
 #include "render_error.h"
+#include "video_encoder.h"
 
 namespace ppcbed {
 
@@ -25,9 +24,8 @@ Mp4Writer::Mp4Writer(std::string path, int width, int height, double fps)
   }
   std::error_code ignored;
   std::filesystem::remove(partial_, ignored);
-  writer_ = std::make_unique<cv::VideoWriter>(partial_, cv::CAP_FFMPEG, cv::VideoWriter::fourcc('a', 'v', 'c', '1'),
-                                              fps, cv::Size(width, height));
-  if (!writer_->isOpened()) {
+  writer_ = OpenH264Encoder(partial_, width, height, fps);
+  if (!writer_) {
     throw RenderError(path_ + ": cannot open an H.264 (avc1) MP4 writer (OpenCV's FFmpeg back end with libx264)");
   }
   encoder_ = std::thread([this] { Encode(); });
@@ -56,7 +54,7 @@ void Mp4Writer::Encode() {
     }
     changed_.notify_all();
     try {
-      writer_->write(frame);
+      writer_->Write(frame);
       std::lock_guard<std::mutex> lock(mutex_);
       ++written_;
     } catch (...) {
@@ -86,7 +84,7 @@ void Mp4Writer::Write(cv::Mat frame) {
 long Mp4Writer::Finish() {
   Stop();
   if (failure_) throw RenderError(path_ + ": the video encoder failed");
-  writer_->release();
+  writer_->Close();
   std::error_code error;
   if (!std::filesystem::exists(partial_, error) || std::filesystem::file_size(partial_, error) == 0) {
     throw RenderError(path_ + ": the encoder wrote no file (disk full or unwritable folder?)");

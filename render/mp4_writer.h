@@ -1,5 +1,6 @@
-// H.264 MP4 (yuv420p, plays in browsers) through OpenCV's FFmpeg back end, fourcc avc1,
-// encoded on its own thread so that encoding overlaps rendering. The file is written as
+// H.264 MP4 (yuv420p, plays in browsers) through OpenCV's FFmpeg back end, fourcc avc1 (a
+// module loaded with the first video: video_encoder.h), encoded on its own thread so that
+// encoding overlaps rendering. The file is written as
 // "<name>.partial.mp4" and takes its final name in Finish(): a crash never leaves a video
 // that looks complete, and Finish() after an interrupt still leaves a playable file.
 #pragma once
@@ -14,11 +15,9 @@
 
 #include <opencv2/core.hpp>
 
-namespace cv {
-class VideoWriter;
-}
-
 namespace ppcbed {
+
+class VideoEncoder;
 
 class Mp4Writer {
  public:
@@ -44,7 +43,7 @@ class Mp4Writer {
 
   std::string path_, partial_;
   int width_, height_;
-  std::unique_ptr<cv::VideoWriter> writer_;
+  std::unique_ptr<VideoEncoder> writer_;
   std::mutex mutex_;
   std::condition_variable changed_;
   std::deque<cv::Mat> queue_;

@@ -1,6 +1,7 @@
 #include "osmesa_context.h"
 
 #include <GL/osmesa.h>
+#include <dlfcn.h>
 
 #include <atomic>
 #include <string>
@@ -10,7 +11,36 @@
 namespace ppcbed {
 
 namespace {
+
 std::atomic<long> contexts_created{0};
+
+// OSMesa (with the LLVM it runs on: 0.07 s of loading) is opened by the first context, not at
+// start-up. RTLD_GLOBAL: MuJoCo's GL loader looks OSMesaGetProcAddress up among the process's
+// global symbols, at the first mjr_makeContext, which comes after this context is current.
+struct OsMesaApi {
+  decltype(&OSMesaCreateContextExt) create_context;
+  decltype(&OSMesaMakeCurrent) make_current;
+  decltype(&OSMesaDestroyContext) destroy_context;
+};
+
+template <class F>
+F Symbol(void* library, const char* name) {
+  void* symbol = dlsym(library, name);
+  if (symbol == nullptr) throw RenderError(std::string(PPCBED_OSMESA_LIBRARY " has no ") + name);
+  return reinterpret_cast<F>(symbol);
+}
+
+const OsMesaApi& Api() {
+  static const OsMesaApi api = [] {
+    void* library = dlopen(PPCBED_OSMESA_LIBRARY, RTLD_NOW | RTLD_GLOBAL);
+    if (library == nullptr) throw RenderError(std::string("cannot load OSMesa (" PPCBED_OSMESA_LIBRARY "): ") + dlerror());
+    return OsMesaApi{Symbol<decltype(&OSMesaCreateContextExt)>(library, "OSMesaCreateContextExt"),
+                     Symbol<decltype(&OSMesaMakeCurrent)>(library, "OSMesaMakeCurrent"),
+                     Symbol<decltype(&OSMesaDestroyContext)>(library, "OSMesaDestroyContext")};
+  }();
+  return api;
+}
+
 }  // namespace
 
 struct OsMesaContext::Impl {
@@ -19,20 +49,21 @@ struct OsMesaContext::Impl {
 };
 
 OsMesaContext::OsMesaContext(int width, int height) : impl_(std::make_unique<Impl>()) {
-  impl_->context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
+  const OsMesaApi& api = Api();
+  impl_->context = api.create_context(OSMESA_RGBA, 24, 8, 0, nullptr);
   if (impl_->context == nullptr) throw RenderError("OSMesa: cannot create an off-screen OpenGL context");
   contexts_created.fetch_add(1);
   impl_->buffer.resize(static_cast<size_t>(width) * height * 4);
-  if (!OSMesaMakeCurrent(impl_->context, impl_->buffer.data(), GL_UNSIGNED_BYTE, width, height)) {
-    OSMesaDestroyContext(impl_->context);
+  if (!api.make_current(impl_->context, impl_->buffer.data(), GL_UNSIGNED_BYTE, width, height)) {
+    api.destroy_context(impl_->context);
     throw RenderError("OSMesa: cannot make the " + std::to_string(width) + "x" + std::to_string(height) +
                       " context current");
   }
 }
 
 OsMesaContext::~OsMesaContext() {
-  OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
-  OSMesaDestroyContext(impl_->context);
+  Api().make_current(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
+  Api().destroy_context(impl_->context);
 }
 
 long OffscreenContextsCreated() { return contexts_created.load(); }

@@ -1,7 +1,8 @@
 // An OSMesa (software, off-screen) OpenGL context, current on the creating thread for its
 // whole life. Needs no display server. MuJoCo's GL loader finds OSMesa through
-// OSMesaGetProcAddress among the symbols already loaded, so ppcbed links OSMesa and never EGL
-// (../shared/notes/mujoco-2.2.2.md); this context must be current before mjr_makeContext.
+// OSMesaGetProcAddress among the symbols already loaded, so the first context loads OSMesa into
+// the global scope, and ppcbed never loads EGL (../shared/notes/mujoco-2.2.2.md); this context
+// must be current before mjr_makeContext.
 #pragma once
 
 #include <memory>
@@ -13,7 +14,8 @@ class OsMesaContext {
  public:
   // A context with a `width`×`height` RGBA default framebuffer, 24-bit depth and 8-bit
   // stencil, made current. MuJoCo renders into its own off-screen framebuffer, so the default
-  // one can stay small. Throws RenderError when OSMesa cannot create or bind the context.
+  // one can stay small. Throws RenderError when OSMesa cannot be loaded, or cannot create or
+  // bind the context.
   explicit OsMesaContext(int width = 64, int height = 64);
   ~OsMesaContext();
   OsMesaContext(const OsMesaContext&) = delete;

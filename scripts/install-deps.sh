@@ -17,8 +17,8 @@ packages=(
   libgtest-dev             # tests (GoogleTest, gtest_discover_tests)
   libboost-dev             # Boost.Odeint for the reference ODE engine
   libsundials-dev          # CVODE (BDF) for stiff continuous-time runs
-  libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev  # heat-map PNGs (no Qt/VTK)
-  libopencv-videoio-dev    # MP4 (H.264 through FFmpeg's libx264)
+  libopencv-core-dev libopencv-imgproc-dev  # frames (cv::Mat), colour maps (no Qt/VTK)
+  libopencv-videoio-dev    # MP4 (H.264 through FFmpeg's libx264), in the video module only
   libosmesa6-dev           # off-screen OpenGL for MuJoCo's renderer (no display server)
   libcairo2-dev libpango1.0-dev fonts-dejavu-core  # every figure: PNG/PDF drawing, Unicode text
   poppler-utils            # pdfinfo: the tests check the PDF figures parse and their page size

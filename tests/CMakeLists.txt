@@ -65,8 +65,6 @@ ppcbed_test(controllers_tests
 ppcbed_test(render_tests
   render/scene_view_test.cc
   render/envelope_plots_test.cc
-  render/mp4_writer_test.cc
-  render/video_recorder_test.cc
 )
 ppcbed_test(cli_tests
   cli/bad_input_corpus_test.cc
@@ -76,9 +74,18 @@ ppcbed_test(cli_tests
   cli/run_failures_test.cc
   cli/sweep_test.cc
   cli/league_test.cc
+)
+# The tests that decode MP4 files, the only ones that link OpenCV's videoio (and its 240
+# libraries, 0.27 s of loading per test process; render/video_encoder.h).
+ppcbed_test(video_tests
+  render/mp4_writer_test.cc
+  render/video_recorder_test.cc
   cli/video_cli_test.cc
 )
 add_dependencies(cli_tests ppcbed)
+add_dependencies(video_tests ppcbed)
 add_dependencies(run_tests ppcbed)
 target_include_directories(cli_tests SYSTEM PRIVATE ${OPENCV_INCLUDE_DIR} ${PROJECT_SOURCE_DIR}/src/cli)
-target_link_libraries(cli_tests PRIVATE ${OPENCV_LIBRARIES})
+target_link_libraries(cli_tests PRIVATE PkgConfig::PANGOCAIRO)  # png_pixels.h
+target_include_directories(video_tests SYSTEM PRIVATE ${OPENCV_INCLUDE_DIR} ${PROJECT_SOURCE_DIR}/src/cli)
+target_link_libraries(video_tests PRIVATE ${OPENCV_videoio_LIBRARY})

@@ -39,6 +39,17 @@ TEST(PpcbedCliTest, RunWritesTheThreeFilesAndAParsableSummary) {
   EXPECT_EQ(header.rfind("t,x1,x2,yd,e,v,u", 0), 0u) << header;
 }
 
+// OpenCV's videoio (with FFmpeg, GDAL, GDCM: 0.27 s) and OSMesa (with LLVM: 0.07 s) are loaded
+// by the first video, not by every process: none of them is among the executable's libraries.
+TEST(PpcbedCliTest, StartsWithoutTheVideoLibraries) {
+  const Result r = ppcbed::testing::RunShell(std::string("ldd ") + PPCBED_EXECUTABLE);
+  ASSERT_EQ(r.code, 0) << r.output;
+  ASSERT_NE(r.output.find("libmujoco"), std::string::npos) << r.output;
+  for (const char* library : {"libopencv_videoio", "libopencv_imgcodecs", "libavcodec", "libgdal", "libOSMesa", "libLLVM"}) {
+    EXPECT_EQ(r.output.find(library), std::string::npos) << library << " is loaded at start-up";
+  }
+}
+
 TEST(PpcbedCliTest, BadInputExitsWithCode2AndNamesTheKeyAndLine) {
   const Result r = Ppcbed("run " + SourcePath("scenarios/msd_pd.yaml") + " --out " + Out("bad").string() +
                        " --set controller.kdd=1");
@@ -187,7 +198,7 @@ TEST(PpcbedCliTest, ListNamesControllersModelsAndScenarios) {
 
 }  // namespace
 
-#include <opencv2/imgcodecs.hpp>
+#include "png_pixels.h"
 
 #include "trace_plot.h"
 
@@ -200,7 +211,7 @@ TEST(PpcbedCliTest, PlotShowsTheErrorInsideItsFunnel) {
   ASSERT_EQ(Ppcbed("run " + SourcePath("scenarios/paper/e3_gppc.yaml") + " --out " + out.string() + " --set duration=2").code, 0);
   const Result r = Ppcbed("plot " + out.string());
   ASSERT_EQ(r.code, 0) << r.output;
-  const cv::Mat image = cv::imread((out / "plot.png").string());
+  const cv::Mat image = ppcbed::testing::ReadPng(out / "plot.png");
   ASSERT_FALSE(image.empty());
   constexpr double kPixels = 300.0 / 72.0;  // a PNG figure's pixels per point
   EXPECT_EQ(image.cols, std::lround(ppcbed::kTwoColumnWidth * kPixels));

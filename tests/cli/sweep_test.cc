@@ -2,7 +2,7 @@
 // points as rows, heat maps checked on their pixels.
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
+#include "png_pixels.h"
 
 #include <filesystem>
 #include <fstream>
@@ -242,7 +242,7 @@ TEST(SweepTest, BadBaseScenarioOrKeyFailsBeforeAnyRun) {
 TEST(SweepTest, StatusHeatMapShowsTheViolationRegion) {
   const fs::path out = Out("heat");
   ASSERT_EQ(RunSweep(E2Sweep(out)), 0);
-  const cv::Mat image = cv::imread((out / "heatmap_status.png").string());
+  const cv::Mat image = ppcbed::testing::ReadPng(out / "heatmap_status.png");
   ASSERT_FALSE(image.empty());
   // The centre of each cell of the 9-cell strip (heat_map.h), at 300/72 pixels a point.
   auto pixel = [&](int panel, int cell) {
