@@ -2,7 +2,6 @@
 // points as rows, heat maps checked on their pixels.
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include "png_pixels.h"
 
 #include <filesystem>
 #include <fstream>
@@ -16,6 +15,7 @@
 #include "csv.h"
 #include "heat_map.h"
 #include "input_error.h"
+#include "png_pixels.h"
 #include "test_support.h"
 
 namespace ppcbed {
