@@ -1,6 +1,7 @@
 # ppcbed_render: every figure and video. OSMesa off-screen rendering of runs (scene + plots)
-# into H.264 MP4 (OpenCV's videoio, in the module below); every figure (the run plot, heat maps, the paper's figures,
-# the video's plot panels) drawn by cairo with Pango text (canvas.cc) as PNG, PDF or SVG.
+# into H.264 MP4 (OpenCV's videoio, in the module below); every figure (the run plot, heat
+# maps, the paper's figures, the video's plot panels) drawn by cairo with Pango text
+# (canvas.cc) as PNG, PDF or SVG.
 # OSMesa only, never EGL: MuJoCo's GL loader would pick EGL first and fail without a display.
 add_library(ppcbed_render
   canvas.cc

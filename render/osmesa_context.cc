@@ -1,12 +1,12 @@
 #include "osmesa_context.h"
 
 #include <GL/osmesa.h>
-#include <dlfcn.h>
 
 #include <atomic>
 #include <string>
 
 #include "render_error.h"
+#include "shared_library.h"
 
 namespace ppcbed {
 
@@ -23,20 +23,15 @@ struct OsMesaApi {
   decltype(&OSMesaDestroyContext) destroy_context;
 };
 
-template <class F>
-F Symbol(void* library, const char* name) {
-  void* symbol = dlsym(library, name);
-  if (symbol == nullptr) throw RenderError(std::string(PPCBED_OSMESA_LIBRARY " has no ") + name);
-  return reinterpret_cast<F>(symbol);
-}
-
 const OsMesaApi& Api() {
   static const OsMesaApi api = [] {
-    void* library = dlopen(PPCBED_OSMESA_LIBRARY, RTLD_NOW | RTLD_GLOBAL);
-    if (library == nullptr) throw RenderError(std::string("cannot load OSMesa (" PPCBED_OSMESA_LIBRARY "): ") + dlerror());
-    return OsMesaApi{Symbol<decltype(&OSMesaCreateContextExt)>(library, "OSMesaCreateContextExt"),
-                     Symbol<decltype(&OSMesaMakeCurrent)>(library, "OSMesaMakeCurrent"),
-                     Symbol<decltype(&OSMesaDestroyContext)>(library, "OSMesaDestroyContext")};
+    void* library = OpenSharedLibrary("OSMesa", PPCBED_OSMESA_LIBRARY, RTLD_NOW | RTLD_GLOBAL);
+    const auto symbol = [library](auto* type, const char* name) {
+      return SharedLibrarySymbol<decltype(type)>(library, PPCBED_OSMESA_LIBRARY, name);
+    };
+    return OsMesaApi{symbol(&OSMesaCreateContextExt, "OSMesaCreateContextExt"),
+                     symbol(&OSMesaMakeCurrent, "OSMesaMakeCurrent"),
+                     symbol(&OSMesaDestroyContext, "OSMesaDestroyContext")};
   }();
   return api;
 }

@@ -1,8 +1,6 @@
 #include "video_encoder.h"
 
-#include <dlfcn.h>
-
-#include "render_error.h"
+#include "shared_library.h"
 
 namespace ppcbed {
 
@@ -14,15 +12,8 @@ using OpenFunction = decltype(&ppcbed_open_h264_encoder);
 // tried again on the next video.
 OpenFunction LoadModule() {
   static const OpenFunction open = [] {
-    void* module = dlopen(PPCBED_VIDEOIO_MODULE, RTLD_NOW | RTLD_LOCAL);
-    if (module == nullptr) {
-      throw RenderError(std::string("cannot load the video encoder module " PPCBED_VIDEOIO_MODULE ": ") + dlerror());
-    }
-    void* entry = dlsym(module, "ppcbed_open_h264_encoder");
-    if (entry == nullptr) {
-      throw RenderError("the video encoder module " PPCBED_VIDEOIO_MODULE " has no ppcbed_open_h264_encoder");
-    }
-    return reinterpret_cast<OpenFunction>(entry);
+    void* module = OpenSharedLibrary("the video encoder module", PPCBED_VIDEOIO_MODULE, RTLD_NOW | RTLD_LOCAL);
+    return SharedLibrarySymbol<OpenFunction>(module, PPCBED_VIDEOIO_MODULE, "ppcbed_open_h264_encoder");
   }();
   return open;
 }
