@@ -13,12 +13,20 @@
 namespace ppcbed {
 namespace {
 
-// A scratch file per process, rewritten for each input.
-std::string ScratchFile(const std::string& contents) {
-  static const std::string path =
+// A scratch file per process, rewritten for each input and removed when the process exits.
+struct Scratch {
+  const std::string path =
       (std::filesystem::temp_directory_path() / ("ppcbed_reader_fuzz_" + std::to_string(::getpid()))).string();
-  std::ofstream(path, std::ios::binary | std::ios::trunc) << contents;
-  return path;
+  ~Scratch() {
+    std::error_code ignored;
+    std::filesystem::remove(path, ignored);
+  }
+};
+
+std::string ScratchFile(const std::string& contents) {
+  static const Scratch scratch;
+  std::ofstream(scratch.path, std::ios::binary | std::ios::trunc) << contents;
+  return scratch.path;
 }
 
 void ReadTrace(const std::string& path) {

@@ -35,11 +35,46 @@ inline SignalSpec PaperReference() {
   return spec;
 }
 
-// A fresh folder under the temp directory, unique to this test process.
+// Removes the folders TempOut names once they have served: a test's own when that test
+// passes, a suite's (named outside any test) when every test of the program has passed. A
+// failed test's folders stay, and their paths are printed, for whoever looks into it.
+class TempFolderJanitor final : public ::testing::EmptyTestEventListener {
+ public:
+  // Registers `dir` (installing the janitor as a gtest listener on the first call).
+  static void Register(const std::filesystem::path& dir) {
+    static TempFolderJanitor* const janitor = [] {
+      auto* j = new TempFolderJanitor;  // gtest's listener list owns it
+      ::testing::UnitTest::GetInstance()->listeners().Append(j);
+      return j;
+    }();
+    const bool in_test = ::testing::UnitTest::GetInstance()->current_test_info() != nullptr;
+    (in_test ? janitor->test_ : janitor->program_).push_back(dir);
+  }
+  void OnTestEnd(const ::testing::TestInfo& info) override { Sweep(&test_, info.result()->Passed()); }
+  void OnTestProgramEnd(const ::testing::UnitTest& unit) override { Sweep(&program_, unit.Passed()); }
+
+ private:
+  static void Sweep(std::vector<std::filesystem::path>* dirs, bool passed) {
+    for (const auto& dir : *dirs) {
+      std::error_code ignored;  // a folder the test never created, or removed itself
+      if (passed) {
+        std::filesystem::remove_all(dir, ignored);
+      } else if (std::filesystem::exists(dir, ignored)) {
+        std::printf("kept for inspection: %s\n", dir.c_str());
+      }
+    }
+    dirs->clear();
+  }
+  std::vector<std::filesystem::path> test_, program_;
+};
+
+// A fresh folder name under the temp directory, unique to this test process (the folder is
+// not created); removed after the test as TempFolderJanitor says.
 inline std::filesystem::path TempOut(const std::string& name) {
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path() / ("ppcbed_test_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
+  TempFolderJanitor::Register(dir);
   return dir;
 }
 

@@ -12,6 +12,7 @@
 #include <random>
 
 #include "ppc/funnel_math.h"
+#include "test_support.h"
 
 namespace ppcbed::ppc {
 namespace {
@@ -152,8 +153,7 @@ class RecursionProgramTest : public ::testing::TestWithParam<std::tuple<int, boo
 TEST_P(RecursionProgramTest, GivesTheNestedDualsResultsInterpretedAndCompiled) {
   const int n = std::get<0>(GetParam());
   const bool damping = std::get<1>(GetParam());
-  const std::filesystem::path cache = std::filesystem::temp_directory_path() /
-                                      ("ppcbed_recursion_cache_" + std::to_string(::getpid()));
+  const std::filesystem::path cache = testing::TempOut("recursion_cache");
   setenv("PPCBED_CACHE_DIR", cache.c_str(), 1);
   const BacksteppingRecursion rec(Design(n, damping));
   const int r = rec.parameters();

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "ppc/funnel_math.h"
+#include "test_support.h"
 
 namespace ppcbed::ppc {
 namespace {
@@ -47,8 +48,7 @@ class DecayEnvelopeProgramTest : public ::testing::TestWithParam<int> {};
 
 TEST_P(DecayEnvelopeProgramTest, CompiledGivesTheDualsResultsOnEveryBranch) {
   const int n = GetParam();
-  const std::filesystem::path cache = std::filesystem::temp_directory_path() /
-                                      ("ppcbed_envelope_cache_" + std::to_string(::getpid()));
+  const std::filesystem::path cache = testing::TempOut("envelope_cache");
   setenv("PPCBED_CACHE_DIR", cache.c_str(), 1);
   std::mt19937 rng(40 + n);
   std::uniform_real_distribution<double> u(-1, 1);

@@ -5,15 +5,17 @@
 #include <filesystem>
 #include <fstream>
 
+#include "test_support.h"
+
 namespace ppcbed {
 namespace {
 
 class ScenarioFileTest : public ::testing::Test {
  protected:
   std::string Write(const std::string& text) {
-    const auto dir = std::filesystem::temp_directory_path() / ("ppcbed_scenario_" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir);
-    path_ = (dir / (std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + ".yaml")).string();
+    if (dir_.empty()) dir_ = testing::TempOut("scenario");
+    std::filesystem::create_directories(dir_);
+    path_ = (dir_ / (std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + ".yaml")).string();
     std::ofstream(path_) << text;
     return path_;
   }
@@ -33,6 +35,7 @@ class ScenarioFileTest : public ::testing::Test {
     }
     return "";
   }
+  std::filesystem::path dir_;
   std::string path_;
 };
 
