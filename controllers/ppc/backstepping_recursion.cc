@@ -249,8 +249,11 @@ Point<double, N, R> TopPoint(const RecursionInput& in) {
   return w;
 }
 
-// The program's inputs, in order: x1 … xn, θ̂ (r), s, z_shift, y_d^(0 … 4), β^(0 … 4); its
-// outputs: ζ, z1 … zn, α1 … α_{max(1, n−1)}, partial, ∂α_{n−1}/∂θ̂ (r), τn (r).
+// The program's inputs, in order: x1 … xn, θ̂ (r), z_shift, y_d^(0 … 4), β^(0 … 4); its
+// outputs: ζ, z1 … zn, α1 … α_{max(1, n−1)}, partial, ∂α_{n−1}/∂θ̂ (r), τn (r). It is
+// recorded at s = 0, the controller's only shift: the Taylor shifts y_d^(k)(s) fold to y_d^(k)
+// and their higher s-derivatives to 0 (−84 of the 1508 operations at n = 4), while ∂/∂s keeps
+// its terms.
 constexpr int kSignalInputs = 2 * (kMaxPlantOrder + 1);
 
 template <int N, int R>
@@ -260,7 +263,7 @@ StraightLineProgram Record(const RecursionDesign& design) {
   Point<Sym, N, R> w;
   for (Sym& x : w.x) x = graph.Input();
   for (Sym& theta : w.theta) theta = graph.Input();
-  w.s = graph.Input();
+  w.s = Sym(0.0);
   const Sym z_shift = graph.Input();
   std::array<Sym, kMaxPlantOrder + 1> yd, beta;
   for (Sym& c : yd) c = graph.Input();
@@ -314,11 +317,10 @@ BacksteppingRecursion::BacksteppingRecursion(RecursionDesign design)
 
 RecursionResult BacksteppingRecursion::Evaluate(const RecursionInput& in) const {
   // n = 1: the duals, a few dozen operations the compiler inlines whole, beat any call.
-  if (n_ == 1) return EvaluateByDuals(in);
-  std::array<double, kMaxPlantOrder + kMaxRecursionParameters + 2 + kSignalInputs> inputs;  // the first
-  double* p = std::copy(in.x, in.x + n_, inputs.data());                                    // n + r + 12 used
+  if (n_ == 1 || in.s != 0.0) return EvaluateByDuals(in);
+  std::array<double, kMaxPlantOrder + kMaxRecursionParameters + 1 + kSignalInputs> inputs;  // the first
+  double* p = std::copy(in.x, in.x + n_, inputs.data());                                    // n + r + 11 used
   p = std::copy(in.theta_hat, in.theta_hat + r_, p);
-  *p++ = in.s;
   *p++ = in.z_shift;
   p = std::copy(in.yd.begin(), in.yd.end(), p);
   std::copy(in.beta.begin(), in.beta.end(), p);

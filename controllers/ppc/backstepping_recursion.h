@@ -74,6 +74,7 @@ class BacksteppingRecursion {
 
   // By the program recorded at construction (no allocation after a thread's first call); for
   // n = 1, and for n = 2 until the program is compiled, by the duals, which are faster there.
+  // The program is recorded at s = 0; a shift s ≠ 0 (tests) runs the duals.
   RecursionResult Evaluate(const RecursionInput& input) const;
   // The same on the nested dual numbers the program was recorded from: what the tests check
   // Evaluate against, bit for bit. Dozens of times slower at n = 4.

@@ -144,10 +144,10 @@ void ExpectSameResult(const RecursionResult& a, const RecursionResult& b, int n,
   }
 }
 
-// Evaluate runs the straight-line program recorded from the nested duals (interpreted, then
-// compiled): every result the same as the duals', at random states, shifts s and compensator
+// Evaluate runs the straight-line program recorded from the nested duals at s = 0 (interpreted,
+// then compiled): every result the same as the duals', at random states and compensator
 // shifts, and outside the funnel, for n = 2 … 4 with nonlinear regressors in every step (n = 1
-// runs the duals themselves).
+// runs the duals themselves). A shift s ≠ 0 also gives the duals' results (it runs them).
 class RecursionProgramTest : public ::testing::TestWithParam<std::tuple<int, bool>> {};
 
 TEST_P(RecursionProgramTest, GivesTheNestedDualsResultsInterpretedAndCompiled) {
@@ -164,11 +164,12 @@ TEST_P(RecursionProgramTest, GivesTheNestedDualsResultsInterpretedAndCompiled) {
     std::mt19937 rng(300 + n);
     for (int trial = 0; trial < 40; ++trial) {
       Sample s = RandomSample(n, r, rng);
-      s.in.s = trial % 3 == 0 ? 0.0 : 0.01 * trial;
       s.in.z_shift = trial % 2 == 0 ? 0.0 : 0.1;
       if (trial == 39) s.x[0] = s.in.yd[0] + 50.0;  // outside the funnel
       const std::string where = std::string(compiled ? "compiled" : "interpreted") + " trial " + std::to_string(trial);
       ExpectSameResult(rec.Evaluate(s.in), rec.EvaluateByDuals(s.in), n, r, where);
+      s.in.s = 0.01 * (trial + 1);
+      ExpectSameResult(rec.Evaluate(s.in), rec.EvaluateByDuals(s.in), n, r, where + " s " + std::to_string(s.in.s));
     }
   }
   EXPECT_EQ(rec.program().runner().rfind("compiled (", 0), 0u) << rec.program().runner();
