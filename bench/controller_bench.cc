@@ -31,14 +31,17 @@ double BestNanosecondsPerCall(long iterations, const std::function<void()>& call
   return best;
 }
 
-// The recursion of each sappc case by program and by duals, at a point inside the funnel.
+// The recursion of each sappc case by program and by duals, at a point inside the funnel, and
+// the size of its envelope program (0: the envelope runs its duals).
 void PrintRecursionCosts(const std::string& root, long iterations) {
-  std::printf("\n%-34s %9s %12s %12s %9s %10s   %s\n", "recursion (sappc)", "program", "program ns", "duals ns",
-              "speed-up", "record ms", "program runner");
+  std::printf("\n%-34s %9s %12s %12s %9s %10s %9s   %s\n", "recursion (sappc)", "program", "program ns", "duals ns",
+              "speed-up", "record ms", "envelope", "program runner");
   for (const char* scenario : {"paper/e3_sappc", "msd_lag/e3_sappc", "higher_order/pendulum_lag_sappc",
                                "flexible_joint/track_sappc"}) {
     ppcbed::PreparedRun r = ppcbed::PrepareRun(root + "/scenarios/" + scenario + ".yaml", {});
-    const auto& recursion = dynamic_cast<const ppcbed::ppc::PpcBackstepping&>(*r.controller).recursion();
+    const auto& ppc = dynamic_cast<const ppcbed::ppc::PpcBackstepping&>(*r.controller);
+    const auto& recursion = ppc.recursion();
+    const ppcbed::TieredProgram* envelope = ppc.envelope().program();
     const int n = recursion.order();
     const std::vector<double> x = {0.3, -0.1, 0.5, 0.2}, theta(static_cast<size_t>(recursion.parameters()), 0.1);
     ppcbed::ppc::RecursionInput in;
@@ -54,8 +57,9 @@ void PrintRecursionCosts(const std::string& root, long iterations) {
     for (int k = 0; k < 5; ++k) ppcbed::ppc::BacksteppingRecursion again(recursion.design());
     const double record_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count() / 5;
     const std::string label = std::string(scenario) + " (n = " + std::to_string(n) + ")";
-    std::printf("%-34s %9d %12.1f %12.1f %8.1fx %10.2f   %s\n", label.c_str(), recursion.operations(), program, duals,
-                duals / program, record_ms, recursion.program().runner().c_str());
+    std::printf("%-34s %9d %12.1f %12.1f %8.1fx %10.2f %9d   %s\n", label.c_str(), recursion.operations(), program,
+                duals, duals / program, record_ms, envelope ? envelope->program().operations() : 0,
+                recursion.program().runner().c_str());
     if (sink == 42.0) std::puts("");
   }
 }

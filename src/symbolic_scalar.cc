@@ -82,14 +82,30 @@ bool SymbolicGraph::Simplify(SymOp op, Sym a, Sym b, Sym c, Sym* out) {
     return true;
   }
   const bool a0 = IsConstant(a, 0.0), b0 = IsConstant(b, 0.0);
+  // x + (−y) and x − y are one IEEE operation (subtraction adds the negated operand), and a
+  // negative constant is a negation: so sums of negations become differences, one node fewer.
+  const auto negated = [&](Sym s, Sym* of) {
+    const Node& node = nodes_[static_cast<size_t>(s.id)];
+    if (node.op == SymOp::kNeg) *of = Sym::Node(node.a);
+    else if (node.op == SymOp::kConstant && node.value < 0.0) *of = Constant(-node.value);
+    else return false;
+    return true;
+  };
+  Sym positive;
   switch (op) {
     case SymOp::kAdd:
       if (a0 || b0) *out = a0 ? b : a;
-      return a0 || b0;
+      else if (negated(b, &positive)) *out = Apply(SymOp::kSub, a, positive);
+      else if (negated(a, &positive)) *out = Apply(SymOp::kSub, b, positive);
+      else return false;
+      return true;
     case SymOp::kSub:
-      if (b0) *out = a;
-      if (a0 && !b0) *out = Apply(SymOp::kNeg, b);
-      return a0 || b0;
+      if (a.id == b.id) *out = Sym();  // x − x = +0 (the envelope's Taylor shift t − t)
+      else if (b0) *out = a;
+      else if (a0) *out = Apply(SymOp::kNeg, b);
+      else if (negated(b, &positive)) *out = Apply(SymOp::kAdd, a, positive);
+      else return false;
+      return true;
     case SymOp::kMul:
       if (a0 || b0) *out = Sym();
       else if (IsConstant(a, 1.0) || IsConstant(b, 1.0)) *out = IsConstant(a, 1.0) ? b : a;

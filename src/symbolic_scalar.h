@@ -5,7 +5,7 @@
 //
 // Recording keeps the program exact: a node is made only for an operation the double code
 // would perform, and the only rewrites are those IEEE arithmetic makes exact for finite
-// values: x + 0 = x, x − 0 = x, 0 − x = −x, x·1 = x, x·(−1) = −x, x·0 = 0, x/1 = x, 0/x = 0,
+// values: x + 0 = x, x − 0 = x, 0 − x = −x, x − x = 0, x·1 = x, x·(−1) = −x, x·0 = 0, x/1 = x, 0/x = 0,
 // −(−x) = x, and operations on constants done at once (by the same double operation). Equal
 // operations on equal operands are one node (a·b and b·a too: IEEE + and · commute). So a
 // program gives the double code's results bit for bit, up to the sign of a zero and the

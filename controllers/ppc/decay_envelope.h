@@ -64,9 +64,9 @@ class DecayEnvelope {
   // Throws std::invalid_argument for n outside 1 … 4 or more than kMaxParameters parameters.
   DecayEnvelope(const EnvelopeLaw& law, std::vector<Regressor> phi);
   // Where the duals inline beat a compiled call (controller_bench): at n = 1 always, and at
-  // n = 2 below this many operations (gppc's 30; sappc's 90 gain). Such an envelope keeps no
-  // program; at n ≥ 3 the nested duals always lose.
-  static constexpr int kShortestProgramAtOrder2 = 64;
+  // n = 2 below this many operations (gppc's 30; sappc's readings, 52–141, gain). Such an
+  // envelope keeps no program; at n ≥ 3 the nested duals always lose.
+  static constexpr int kShortestProgramAtOrder2 = 40;
   // By the program recorded at construction once it is compiled, by the nested duals until
   // then (which beat the interpreter here); the same bits either way (tests/controllers).
   Envelope Evaluate(const EnvelopeInput& input) const;

@@ -89,6 +89,43 @@ TEST(SymbolicScalarTest, ExactRewritesAndSharedOperationsMakeNoNodes) {
       << "one node each for −x, x·y, x+y, x−y, y−x and −y, and for the new constants −1, 2, 3, 6 and 7";
 }
 
+// Subtraction is the addition of the negated operand in IEEE arithmetic, so a sum with a
+// negation (or a negative constant) is recorded as a difference, one node fewer; and x − x is
+// +0 (for every finite x). The program still gives the double code's bits, signed zeros,
+// infinities and subnormals included.
+TEST(SymbolicScalarTest, SumsOfNegationsAreDifferences) {
+  SymbolicGraph graph;
+  StraightLineProgram program;
+  {
+    const SymbolicGraph::Scope scope(&graph);
+    const Sym x = graph.Input(), y = graph.Input();
+    EXPECT_EQ((x + (-y)).id, (x - y).id);
+    EXPECT_EQ(((-x) + y).id, (y - x).id);
+    EXPECT_EQ((x - (-y)).id, (x + y).id);
+    EXPECT_EQ((x + (-2.5)).id, (x - 2.5).id);
+    EXPECT_EQ((x - (-2.5)).id, (x + 2.5).id);
+    EXPECT_TRUE(graph.IsConstant(x - x, 0.0));
+    program = StraightLineProgram(graph, {x + (-y), (-x) + y, x - (-y), x + (-2.5), x - (-2.5)});
+  }
+  EXPECT_EQ(program.operations(), 5) << "x−y, y−x, x+y, x−2.5, x+2.5: no negation left";
+  const double values[] = {0.0, -0.0, 1.5, -3.25, 5e-324, -5e-324, 1e308, INFINITY, -INFINITY};
+  std::vector<double> scratch;
+  for (double x : values) {
+    for (double y : values) {
+      const double in[2] = {x, y}, expected[5] = {x + (-y), (-x) + y, x - (-y), x + (-2.5), x - (-2.5)};
+      double out[5];
+      program.Run(in, out, &scratch);
+      for (int k = 0; k < 5; ++k) {
+        if (std::isnan(expected[k])) {
+          EXPECT_TRUE(std::isnan(out[k])) << k << " x=" << x << " y=" << y;
+        } else {
+          EXPECT_EQ(Bits(out[k]), Bits(expected[k])) << k << " x=" << x << " y=" << y;
+        }
+      }
+    }
+  }
+}
+
 TEST(SymbolicScalarTest, SignedZerosAreDifferentConstants) {
   SymbolicGraph graph;
   const SymbolicGraph::Scope scope(&graph);
