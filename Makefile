@@ -11,8 +11,13 @@ FUZZ_SEED ?= 1
 deps:
 	@./scripts/install-deps.sh
 
+# The libraries are compiled as unity builds (a few large files per library, so the headers
+# they share are parsed once: about a third less compile time); tests/CMakeLists.txt keeps the
+# tests out. A plain `cmake` configure compiles every file on its own.
+UNITY = -DCMAKE_UNITY_BUILD=ON
+
 build: deps
-	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release >/dev/null
+	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(UNITY) >/dev/null
 	@cmake --build $(BUILD) -j $(JOBS)
 
 # The main job on its default scenario.
@@ -28,7 +33,7 @@ test: build fuzz sanitize
 # each from its corpus in the repo: FUZZ_RUNS inputs from FUZZ_SEED (repeatable), at most
 # FUZZ_SECONDS each.
 fuzz: deps
-	@CC=clang CXX=clang++ cmake -S . -B build-fuzz -DPPCBED_FUZZ=ON -DBUILD_TESTING=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+	@CC=clang CXX=clang++ cmake -S . -B build-fuzz -DPPCBED_FUZZ=ON -DBUILD_TESTING=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo $(UNITY) >/dev/null
 	@cmake --build build-fuzz -j $(JOBS) --target scenario_fuzzer reader_fuzzer
 	@./scripts/fuzz.sh build-fuzz/fuzz/scenario_fuzzer $(FUZZ_SECONDS) $(FUZZ_RUNS) $(FUZZ_SEED) fuzz/corpus
 	@./scripts/fuzz.sh build-fuzz/fuzz/reader_fuzzer $(FUZZ_SECONDS) $(FUZZ_RUNS) $(FUZZ_SEED) fuzz/reader_corpus
@@ -36,7 +41,7 @@ fuzz: deps
 # The whole suite built by clang with AddressSanitizer and UndefinedBehaviorSanitizer (with
 # float-cast-overflow, which GCC's does not check); any report fails.
 sanitize: deps
-	@CC=clang CXX=clang++ cmake -S . -B build-sanitize -DPPCBED_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+	@CC=clang CXX=clang++ cmake -S . -B build-sanitize -DPPCBED_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo $(UNITY) >/dev/null
 	@cmake --build build-sanitize -j $(JOBS)
 	@cd build-sanitize && ctest --output-on-failure -j $(JOBS)
 

@@ -24,6 +24,8 @@ std::string Extension(FigureFormat format);  // ".png", ".pdf", ".svg"
 struct Rgb {
   double r = 0, g = 0, b = 0;  // 0 … 1
 };
+// The text, frame and tick colour of every figure.
+inline constexpr Rgb kInk{0.12, 0.12, 0.12};
 // From the BGR bytes of plot_colours.h.
 Rgb FromBgr(const unsigned char (&bgr)[3]);
 

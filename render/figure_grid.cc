@@ -5,7 +5,7 @@
 namespace ppcbed {
 namespace {
 
-constexpr double kHeader = 20, kRight = 8, kColumnGap = 10, kBottom = 14;
+constexpr double kHeader = 20, kRight = 8, kColumnGap = 10, kGridBottom = 14;
 constexpr double kRowGap = PlotPanel::kTitleRow + 4;
 
 bool HasHeader(const GridFigure& f) { return !f.title.empty() || !f.legend.empty(); }
@@ -49,7 +49,7 @@ Rgb PaletteColour(size_t n) {
 
 std::vector<std::string> WriteGridFigure(const GridFigure& f, const std::string& stem) {
   const int rows = static_cast<int>((f.panels.size() + static_cast<size_t>(f.columns) - 1) / static_cast<size_t>(f.columns));
-  const double height = (HasHeader(f) ? kHeader : 0) + rows * (f.panel_height + kRowGap) + PlotPanel::kTimeLabels + kBottom;
+  const double height = (HasHeader(f) ? kHeader : 0) + rows * (f.panel_height + kRowGap) + PlotPanel::kTimeLabels + kGridBottom;
   std::vector<std::string> written;
   for (FigureFormat format : {FigureFormat::kPng, FigureFormat::kPdf, FigureFormat::kSvg}) {
     Canvas canvas(format, f.width, height);

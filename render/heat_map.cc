@@ -16,7 +16,7 @@ namespace {
 constexpr double kPlot = 150;  // a panel's side, pt
 constexpr double kLeft = 48, kTop = 40, kBottom = 36, kGap = 22, kBar = 64;
 constexpr double kFont = 7;
-const Rgb kInk{0.12, 0.12, 0.12}, kMissing{0.84, 0.84, 0.84};
+const Rgb kMissing{0.84, 0.84, 0.84};
 
 // Status colours: ok green, violated orange, diverged dark red, unbounded yellow, invalid
 // purple, interrupted grey.

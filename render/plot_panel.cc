@@ -9,7 +9,7 @@
 namespace ppcbed {
 
 namespace {
-const Rgb kInk{0.12, 0.12, 0.12}, kGrid{0.88, 0.88, 0.88}, kMuted{0.3, 0.3, 0.3};
+const Rgb kGrid{0.88, 0.88, 0.88}, kMuted{0.3, 0.3, 0.3};
 
 // "−" for "-": typeset minus signs.
 std::string WithMinus(const std::string& text) {

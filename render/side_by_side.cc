@@ -9,7 +9,7 @@
 namespace ppcbed {
 namespace {
 
-const Rgb kInk{0.1, 0.1, 0.1};
+const Rgb kLimitInk{0.1, 0.1, 0.1};
 
 FigureSeries Series(const TraceTable& trace, OutputRole role, const unsigned char (&bgr)[3], double width,
                     bool dashed = false, double sign = 1) {
@@ -38,8 +38,8 @@ FigurePanel InputPanel(const SideBySideRun& run, double u_axis, double input_lim
   FigurePanel p{"<i>v</i> (commanded), <i>u</i> (applied)", -u_axis, u_axis, false, {}, {}};
   p.legend = {{"<i>v</i>", FromBgr(PlotColours::kCommand)}, {"<i>u</i>", FromBgr(PlotColours::kApplied)}};
   if (std::isfinite(input_limit)) {
-    for (double s : {1.0, -1.0}) p.series.push_back({{0, t1}, {s * input_limit, s * input_limit}, kInk, 0.6, true});
-    p.legend.push_back({"±<i>ū</i>", kInk, true});
+    for (double s : {1.0, -1.0}) p.series.push_back({{0, t1}, {s * input_limit, s * input_limit}, kLimitInk, 0.6, true});
+    p.legend.push_back({"±<i>ū</i>", kLimitInk, true});
   }
   p.series.push_back(Series(t, OutputRole::kCommand, PlotColours::kCommand, 0.8));
   p.series.push_back(Series(t, OutputRole::kApplied, PlotColours::kApplied, 1.0));

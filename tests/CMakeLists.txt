@@ -10,6 +10,9 @@ function(ppcbed_test name)
     PPCBED_EXECUTABLE="$<TARGET_FILE:ppcbed>"
     PPCBED_TEST_C_COMPILER="${CMAKE_CXX_COMPILER}")
   target_compile_options(${name} PRIVATE ${PPCBED_WARNINGS})
+  # Each test file is its own program text (its helpers and constants repeat names across
+  # files), so tests stay out of a unity build (the Makefile's, for the libraries).
+  set_target_properties(${name} PROPERTIES UNITY_BUILD OFF)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES ENVIRONMENT "${PPCBED_TEST_ENVIRONMENT}")
 endfunction()
 

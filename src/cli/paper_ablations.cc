@@ -2,14 +2,13 @@
 
 #include <cmath>
 
-#include "number_format.h"
+#include "paper_numbers.h"
 #include "trace_reader.h"
 
 namespace ppcbed {
 namespace {
 
-std::string General(double x) { return FormatSignificant(x, 3); }
-std::string Settling(const RunMetrics& m) { return m.settling_time ? FormatFixed(*m.settling_time, 3) + " s" : "never"; }
+std::string SettlingWithUnit(const RunMetrics& m) { return m.settling_time ? FormatFixed(*m.settling_time, 3) + " s" : "never"; }
 // "" for a run that completed, else " (the ablation run ended <status>)": a comparison with a
 // run that did not complete proves nothing either way.
 std::string Incomplete(const RunMetrics& m) {
@@ -32,7 +31,7 @@ Ablation E1WithoutTheLaw(PaperRunner& runner, const std::vector<PaperRun>& runs,
     a.verdict = a.claim_survives ? "still holds: the gap is not the δ law's (δ(0) = 0 against the fixed δ from t = 0)"
                                  : "fails: the δ law earns it";
     a.evidence += "e0 = " + General(e0) + ": " + General(off.peak_abs_u) + " vs " + General(g.peak_abs_u) +
-                  " N (settling " + Settling(off) + " vs " + Settling(g) + ")" + Incomplete(off) + "; ";
+                  " N (settling " + SettlingWithUnit(off) + " vs " + SettlingWithUnit(g) + ")" + Incomplete(off) + "; ";
   }
   return a;
 }
@@ -61,7 +60,7 @@ Ablation MsdWithoutTheLaw(PaperRunner& runner, const std::vector<PaperRun>& runs
     const bool faster = off.settling_time && g.settling_time && *off.settling_time < *g.settling_time;
     const bool survives = off.status == RunStatus::kOk && faster;
     return {"E3: converges faster", "the δ law (" + kRho1Off + ")", survives,
-            "settling " + Settling(off) + " without the law, " + Settling(p) + " with it, baseline " + Settling(g) +
+            "settling " + SettlingWithUnit(off) + " without the law, " + SettlingWithUnit(p) + " with it, baseline " + SettlingWithUnit(g) +
                 Incomplete(off),
             survives ? "still holds: not the δ law's doing" : "fails: the δ law earns it"};
   }

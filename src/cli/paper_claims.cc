@@ -2,13 +2,11 @@
 
 #include <cmath>
 
-#include "number_format.h"
+#include "paper_numbers.h"
 
 namespace ppcbed {
 namespace {
 
-std::string Fixed(double x, int digits) { return FormatFixed(x, digits); }
-std::string General(double x) { return FormatSignificant(x, 3); }
 std::string Settling(const RunMetrics& m) { return m.settling_time ? Fixed(*m.settling_time, 3) : "never"; }
 
 // The fixed decay rate of the baseline's run of `experiment` (its resolved controller.delta).

@@ -14,6 +14,7 @@
 #include "paper_ablations.h"
 #include "paper_claims.h"
 #include "paper_figures.h"
+#include "paper_numbers.h"
 #include "paper_runner.h"
 #include "reports.h"
 #include "run_folder.h"
@@ -30,8 +31,6 @@ namespace {
 // E1: the paper gives no initial errors; these span 10 to 200 Ψ∞ (odd-symmetric plant).
 const std::vector<double> kE1Errors = {0.5, 1, 2, 5, 10};
 
-std::string Fixed(double x, int digits) { return FormatFixed(x, digits); }
-std::string General(double x) { return FormatSignificant(x, 3); }
 std::string Milliseconds(double seconds) { return General(seconds * 1e3) + " ms"; }
 
 struct PaperResults {
