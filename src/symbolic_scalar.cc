@@ -85,7 +85,7 @@ bool SymbolicGraph::Simplify(SymOp op, Sym a, Sym b, Sym c, Sym* out) {
   // x + (−y) and x − y are one IEEE operation (subtraction adds the negated operand), and a
   // negative constant is a negation: so sums of negations become differences, one node fewer.
   const auto negated = [&](Sym s, Sym* of) {
-    const Node& node = nodes_[static_cast<size_t>(s.id)];
+    const Node node = nodes_[static_cast<size_t>(s.id)];  // a copy: Constant() may grow nodes_
     if (node.op == SymOp::kNeg) *of = Sym::Node(node.a);
     else if (node.op == SymOp::kConstant && node.value < 0.0) *of = Constant(-node.value);
     else return false;

@@ -8,7 +8,9 @@
 namespace ppcbed {
 namespace {
 
-std::string SettlingWithUnit(const RunMetrics& m) { return m.settling_time ? FormatFixed(*m.settling_time, 3) + " s" : "never"; }
+std::string SettlingWithUnit(const RunMetrics& m) {
+  return m.settling_time ? FormatFixed(*m.settling_time, 3) + " s" : "never";
+}
 // "" for a run that completed, else " (the ablation run ended <status>)": a comparison with a
 // run that did not complete proves nothing either way.
 std::string Incomplete(const RunMetrics& m) {
@@ -60,8 +62,8 @@ Ablation MsdWithoutTheLaw(PaperRunner& runner, const std::vector<PaperRun>& runs
     const bool faster = off.settling_time && g.settling_time && *off.settling_time < *g.settling_time;
     const bool survives = off.status == RunStatus::kOk && faster;
     return {"E3: converges faster", "the δ law (" + kRho1Off + ")", survives,
-            "settling " + SettlingWithUnit(off) + " without the law, " + SettlingWithUnit(p) + " with it, baseline " + SettlingWithUnit(g) +
-                Incomplete(off),
+            "settling " + SettlingWithUnit(off) + " without the law, " + SettlingWithUnit(p) + " with it, baseline " +
+                SettlingWithUnit(g) + Incomplete(off),
             survives ? "still holds: not the δ law's doing" : "fails: the δ law earns it"};
   }
   const bool survives = off.status == RunStatus::kOk && off.iae < g.iae;
