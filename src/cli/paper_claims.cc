@@ -7,7 +7,7 @@
 namespace ppcbed {
 namespace {
 
-std::string Settling(const RunMetrics& m) { return m.settling_time ? Fixed(*m.settling_time, 3) : "never"; }
+std::string Settling(const RunMetrics& m) { return m.settling_time ? FormatFixed(*m.settling_time, 3) : "never"; }
 
 // The fixed decay rate of the baseline's run of `experiment` (its resolved controller.delta).
 std::string FixedDelta(const std::vector<PaperRun>& runs, const std::string& experiment) {
@@ -30,7 +30,7 @@ Claim Theorem3(const std::vector<PaperRun>& runs) {
     if ((r.experiment == "e3" || r.experiment == "e4") && r.controller == "sappc") {
       const RunMetrics& m = r.metrics;
       c.holds = c.holds && m.status == RunStatus::kOk && m.max_e_over_P < 1 && m.peak_abs_u <= r.input_limit;
-      c.evidence += r.id + " max|e|/P " + Fixed(m.max_e_over_P, 3) + "; ";
+      c.evidence += r.id + " max|e|/P " + FormatFixed(m.max_e_over_P, 3) + "; ";
     }
   }
   return c;
@@ -64,8 +64,9 @@ Claim E2Region(const std::vector<PaperRun>& runs, const Scan& sappc, const Scan&
   return {"E2: an initial state the fixed δ = " + FixedDelta(runs, "e2") +
               " cannot handle that the proposed controller handles",
           holds,
-          "largest x1(0) survived: sappc " + Fixed(sappc.limit, 3) + " m, gppc " + Fixed(gppc.limit, 3) + " m (x2(0) = " +
-              General(e2.Number("initial.x2")) + ", bisection to 1/" + std::to_string(1 << Scan::kScanBisections) + " m)"};
+          "largest x1(0) survived: sappc " + FormatFixed(sappc.limit, 3) + " m, gppc " + FormatFixed(gppc.limit, 3) +
+              " m (x2(0) = " + General(e2.Number("initial.x2")) + ", bisection to 1/" +
+              std::to_string(1 << Scan::kScanBisections) + " m)"};
 }
 
 Claim E3Convergence(const std::vector<PaperRun>& runs) {

@@ -126,11 +126,11 @@ Json RunJson(const PaperRun& r) {
 std::string RunRow(const PaperRun& r) {
   const RunMetrics& m = r.metrics;
   std::string status = ToString(m.status);
-  if (m.failure_time) status += " at " + Fixed(*m.failure_time, 3) + " s";
+  if (m.failure_time) status += " at " + FormatFixed(*m.failure_time, 3) + " s";
   return "| " + r.experiment + " | " + r.controller + " | " + r.engine + " | " + General(r.x0) + " | " + status + " | " +
-         Fixed(m.max_e_over_P, 3) + " | " + (m.settling_time ? Fixed(*m.settling_time, 3) : "–") + " | " +
-         General(m.peak_abs_u) + " | " + Fixed(m.saturated_fraction * m.end_time, 3) + " | " + General(m.iae) + " | " +
-         General(FinalValue(m, OutputRole::kDecayRate)) + " |\n";
+         FormatFixed(m.max_e_over_P, 3) + " | " + (m.settling_time ? FormatFixed(*m.settling_time, 3) : "–") + " | " +
+         General(m.peak_abs_u) + " | " + FormatFixed(m.saturated_fraction * m.end_time, 3) + " | " + General(m.iae) +
+         " | " + General(FinalValue(m, OutputRole::kDecayRate)) + " |\n";
 }
 
 // What each engine is, as the E3 runs were configured.
@@ -152,8 +152,8 @@ std::string EnginesText(const std::vector<PaperRun>& runs) {
 }
 
 std::string ScanLine(const char* name, const Scan& s) {
-  std::string line = std::string("- ") + name + ": " + Fixed(s.limit, 3) + " m (grid 1…" + std::to_string(Scan::kScanMax) +
-                     " m: survives up to " + Fixed(s.largest_survived, 0) + " m";
+  std::string line = std::string("- ") + name + ": " + FormatFixed(s.limit, 3) + " m (grid 1…" +
+                     std::to_string(Scan::kScanMax) + " m: survives up to " + FormatFixed(s.largest_survived, 0) + " m";
   return line + (s.monotone ? ")\n" : "; not monotone on the grid)\n");
 }
 

@@ -7,9 +7,7 @@
 
 namespace ppcbed {
 
-// Three significant digits ("%.3g").
+// Three significant digits ("%.3g"); fixed decimals are FormatFixed's.
 inline std::string General(double x) { return FormatSignificant(x, 3); }
-// `digits` decimals ("%.*f").
-inline std::string Fixed(double x, int digits) { return FormatFixed(x, digits); }
 
 }  // namespace ppcbed

@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <unistd.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -174,7 +173,6 @@ TEST_P(RecursionProgramTest, GivesTheNestedDualsResultsInterpretedAndCompiled) {
   }
   EXPECT_EQ(rec.program().runner().rfind("compiled (", 0), 0u) << rec.program().runner();
   unsetenv("PPCBED_CACHE_DIR");
-  std::filesystem::remove_all(cache);
 }
 
 INSTANTIATE_TEST_SUITE_P(Orders, RecursionProgramTest,

@@ -1,7 +1,6 @@
 #include "ppc/decay_envelope.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -84,7 +83,6 @@ TEST_P(DecayEnvelopeProgramTest, CompiledGivesTheDualsResultsOnEveryBranch) {
   EXPECT_EQ(laws == 0, n == 1) << "n = 1 keeps no program";
   EXPECT_GE(laws, n == 1 ? 0 : 8) << "at n ≥ 2 every sappc reading keeps a program";
   unsetenv("PPCBED_CACHE_DIR");
-  std::filesystem::remove_all(cache);
 }
 
 INSTANTIATE_TEST_SUITE_P(Orders, DecayEnvelopeProgramTest, ::testing::Values(1, 2, 3, 4),

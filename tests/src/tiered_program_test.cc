@@ -55,7 +55,6 @@ class TieredProgramTest : public ::testing::Test {
     unsetenv("PPCBED_CACHE_DIR");
     unsetenv("PPCBED_CC");
     unsetenv("PPCBED_COMPILE");
-    fs::remove_all(cache_);
   }
   int CachedObjects() const {
     int count = 0;
