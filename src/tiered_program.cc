@@ -42,7 +42,7 @@ struct TieredProgram::Entry {
 namespace {
 
 constexpr const char* kFunctionName = "ppcbed_program";
-// Programs from this size on are compiled for size: the n = 4 recursion (1508 operations,
+// Programs from this size on are compiled for size: the n = 4 recursion (then 1508 operations,
 // 18 kB of code at -O2) is fetched again after every mj_step has evicted it, and -Os made
 // the flexible joint's closed loop 110 ns an update faster (4240 -> 4130 ns); at 134-480
 // operations it made no difference beyond ±20 ns, so they keep -O2.

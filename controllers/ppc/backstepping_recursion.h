@@ -19,7 +19,7 @@
 // The construction runs the recursion once on recorded scalars (symbolic_scalar.h) and keeps
 // the double operations it does as a straight-line program; Evaluate runs that program. It
 // gives the nested duals' results bit for bit and skips their repeated mixed partials and
-// identically zero derivatives: at n = 4 with four parameters, compiled, 369× faster
+// identically zero derivatives: at n = 4 with four parameters, compiled, 330–370× faster
 // (bench/controller_bench; docs/derivation.md §10.2).
 #pragma once
 
