@@ -50,6 +50,9 @@ if(PPCBED_SANITIZE)
   set(PPCBED_TEST_ENVIRONMENT
       "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan_suppressions.txt:print_suppressions=0:intercept_tls_get_addr=0")
 endif()
+# Compiled programs of every test go to a cache in the build folder, never the user's
+# ~/.cache (XDG_CACHE_HOME is what CompileSettings::Defaults() and the CLI read).
+list(APPEND PPCBED_TEST_ENVIRONMENT "XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/test-cache")
 
 include(CTest)
 

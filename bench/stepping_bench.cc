@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "background_trace_sink.h"
+#include "compile_settings.h"
 #include "output_layout.h"
 #include "ppc/ppc_backstepping.h"
 #include "mujoco_error.h"
@@ -193,7 +194,9 @@ Rates Measure(const std::string& scenario, double seconds, const std::string& tr
 
 int main(int argc, char** argv) {
   const double seconds = argc > 1 ? std::atof(argv[1]) : 20.0;
-  setenv("PPCBED_COMPILE", "now", 0);
+  ppcbed::CompileSettings compile = ppcbed::CompileSettingsFromEnvironment();
+  if (std::getenv("PPCBED_COMPILE") == nullptr) compile.mode = ppcbed::CompileSettings::Mode::kNow;
+  ppcbed::SetCompileSettings(compile);
   ppcbed::MujocoWarningRecorder recorder;
   const std::string trace_path = (std::filesystem::temp_directory_path() / "ppcbed_stepping_bench_trace.csv").string();
   std::vector<std::string> scenarios = {"paper/e3_sappc", "pendulum/swing_sappc", "msd_lag/e3_sappc",

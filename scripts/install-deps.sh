@@ -16,6 +16,7 @@ packages=(
   libcli11-dev             # command line
   libgtest-dev             # tests (GoogleTest, gtest_discover_tests)
   libboost-dev             # Boost.Odeint for the reference ODE engine
+  libssl-dev               # SHA-256 (OpenSSL's libcrypto) for the compiled-program cache
   libsundials-dev          # CVODE (BDF) for stiff continuous-time runs
   libopencv-core-dev libopencv-imgproc-dev  # frames (cv::Mat), colour maps (no Qt/VTK)
   libopencv-videoio-dev    # MP4 (H.264 through FFmpeg's libx264), in the video module only

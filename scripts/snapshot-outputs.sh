@@ -16,7 +16,7 @@ mkdir -p "$out"
 # Wall times and absolute paths of this checkout are the only fields that may differ.
 strip() {
   sed -E -e 's/"(wall_time_s|render_seconds|runs_per_second)": [-0-9.e+]+/"\1": 0/' \
-         -e "s#$root#ROOT#g" -e "s#$scratch#SCRATCH#g" \
+         -e 's/"programs": ".*"/"programs": ""/' -e "s#$root#ROOT#g" -e "s#$scratch#SCRATCH#g" \
          -e 's/^Wall time of the whole command: .*/Wall time: -/' "$1"
 }
 keep() {  # keep RUN_DIR NAME: the run's deterministic files

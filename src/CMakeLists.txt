@@ -9,6 +9,10 @@ add_library(ppcbed_core
   csv.cc
   expression.cc
   straight_line_program.cc
+  child_process.cc
+  compile_settings.cc
+  program_cache.cc
+  program_compiler.cc
   symbolic_scalar.cc
   tiered_program.cc
   mujoco_error.cc
@@ -30,8 +34,9 @@ add_library(ppcbed_core
 target_include_directories(ppcbed_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Boost 1.74 REQUIRED)
 find_package(SUNDIALS 6 REQUIRED)
-target_link_libraries(ppcbed_core PUBLIC mujoco::mujoco Eigen3::Eigen yaml-cpp PRIVATE Boost::headers SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared)
+find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)  # SHA-256 of the program cache's keys and objects
+target_link_libraries(ppcbed_core PUBLIC mujoco::mujoco Eigen3::Eigen yaml-cpp PRIVATE OpenSSL::Crypto Boost::headers SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared)
 target_compile_options(ppcbed_core PRIVATE ${PPCBED_WARNINGS})
-# The compiler a TieredProgram compiles with (as C: tiered_program.h), unless PPCBED_CC says.
+# The compiler a TieredProgram compiles with (as C: tiered_program.h), unless settings say.
 target_compile_definitions(ppcbed_core PRIVATE PPCBED_C_COMPILER="${CMAKE_CXX_COMPILER}")
 target_link_libraries(ppcbed_core PRIVATE ${CMAKE_DL_LIBS})

@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 #include <string>
+#include <vector>
 
 #include "output_layout.h"
 #include "signals.h"
@@ -77,6 +78,9 @@ class Controller {
   // Maps a state produced by a discrete integration step back into the set the continuous
   // law keeps invariant (‖θ̂‖ ≤ θM, δ ≥ 0, …). Default: no constraint.
   virtual void ProjectState(Eigen::VectorXd* /*state*/) const {}
+  // How the controller's recorded programs run now ("recursion: compiled (…)", one entry a
+  // program; tiered_program.h); empty for a controller without programs.
+  virtual std::vector<std::string> Runners() const { return {}; }
 
  protected:
   // Filled by the derived constructor, never changed after it.

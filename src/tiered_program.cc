@@ -1,58 +1,44 @@
 #include "tiered_program.h"
 
-#include <dlfcn.h>
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <atomic>
 #include <bit>
-#include <cstdlib>
+#include <chrono>
+#include <condition_variable>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
+#include <deque>
 #include <mutex>
-#include <sstream>
 #include <thread>
 #include <unordered_map>
 
-extern char** environ;
+#include "program_compiler.h"
 
 namespace ppcbed {
 
-namespace fs = std::filesystem;
-using ProgramFunction = void (*)(const double*, double*);
+using Mode = CompileSettings::Mode;
 
-enum class Tier { kInterpreting, kUnverified, kCompiled, kGaveUp };
-
-enum class Mode { kOff, kWhenItPays, kNow };
+// kQueued: the cache is being searched, or the program compiled, in the background.
+enum class Tier { kInterpreting, kQueued, kUnverified, kCompiled, kGaveUp };
 
 struct TieredProgram::Entry {
-  std::string source, key;  // key: the hash of source, compiler and flags
+  std::string source;
   std::vector<std::string> flags;
-  Mode mode = Mode::kWhenItPays;  // PPCBED_COMPILE when the entry was made
+  CompileSettings settings;  // as they were when the entry was made
   std::atomic<Tier> tier{Tier::kInterpreting};
-  std::atomic<long long> work{0};  // operations interpreted so far, in this process
-  std::mutex mutex;                // held while compiling or verifying
+  std::atomic<bool> searched{false};  // the cache was searched and held no object
+  std::atomic<long long> work{0};     // operations interpreted so far, in this process
+  std::mutex work_mutex;              // held while searching or compiling
+  std::mutex state_mutex;             // guards why and verification
+  std::condition_variable settled;    // notified when tier leaves kQueued
   ProgramFunction function = nullptr;
-  std::string why;  // why it is not compiled (kGaveUp), or the object's path
+  std::string why;  // why it is not compiled (kGaveUp), or where the object is
 };
 
 namespace {
 
-constexpr const char* kFunctionName = "ppcbed_program";
 // Programs from this size on are compiled for size where AVX2 is missing: the n = 4 recursion
-// (then 1508 operations, 18 kB of code at -O2) is fetched again after every mj_step has evicted
-// it, and -Os made the flexible joint's closed loop 110 ns an update faster (4240 -> 4130 ns);
-// at 134-480 operations it made no difference beyond ±20 ns, so they keep -O2.
+// is fetched again after every mj_step has evicted it (docs/benchmarks.md).
 constexpr int kCompileForSizeFrom = 1000;
 
-// With AVX2 the programs are compiled -O2 -mavx2: VEX's three-operand instructions make the
-// n = 4 recursion 12.8 kB instead of 15.6 kB at -Os, and after each mj_step of the flexible
-// joint the recursion and the envelope take 51-71 ns less (paired trials, README: Benchmarks). The
-// same IEEE operations either way (no FMA: -ffp-contract=off); the flag is part of the cache
-// key, so a cache shared with a machine without AVX2 never hands it this object.
 bool HasAvx2() {
 #if defined(__x86_64__) || defined(__i386__)
   return __builtin_cpu_supports("avx2");
@@ -61,9 +47,9 @@ bool HasAvx2() {
 #endif
 }
 
-// -fno-math-errno: the program never reads errno, and without it sqrt is one instruction
-// (correctly rounded either way) and unused math calls can be dropped; -ffp-contract=off and
-// -fno-fast-math keep every operation as written.
+// -fno-math-errno: the program never reads errno (sqrt becomes one instruction, correctly
+// rounded either way); -ffp-contract=off and -fno-fast-math keep every operation as written.
+// -mavx2 gives the same IEEE operations in smaller code; it is part of the cache key.
 std::vector<std::string> Flags(int operations) {
   std::vector<std::string> flags = {"-x", "c"};
   if (HasAvx2()) {
@@ -75,94 +61,6 @@ std::vector<std::string> Flags(int operations) {
   return flags;
 }
 
-Mode CompileMode() {
-  const char* value = std::getenv("PPCBED_COMPILE");
-  const std::string v = value ? value : "";
-  return v == "off" ? Mode::kOff : v == "now" ? Mode::kNow : Mode::kWhenItPays;
-}
-
-std::string Compiler() {
-  const char* chosen = std::getenv("PPCBED_CC");
-  return chosen && *chosen ? chosen : PPCBED_C_COMPILER;
-}
-
-fs::path CacheFolder() {
-  if (const char* dir = std::getenv("PPCBED_CACHE_DIR"); dir && *dir) return dir;
-  if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg) return fs::path(xdg) / "ppcbed";
-  if (const char* home = std::getenv("HOME"); home && *home) return fs::path(home) / ".cache" / "ppcbed";
-  return fs::temp_directory_path() / "ppcbed-cache";
-}
-
-std::string Hash(const std::string& text) {
-  std::uint64_t h = 1469598103934665603ULL;  // FNV-1a
-  for (unsigned char c : text) h = (h ^ c) * 1099511628211ULL;
-  char buffer[17];
-  std::snprintf(buffer, sizeof(buffer), "%016llx", static_cast<unsigned long long>(h));
-  return buffer;
-}
-
-fs::path ObjectPath(const TieredProgram::Entry& e) { return CacheFolder() / ("program-" + e.key + ".so"); }
-
-// Loads the compiled function from `object`; "" or why not.
-std::string Load(const fs::path& object, ProgramFunction* function) {
-  void* handle = dlopen(object.c_str(), RTLD_NOW | RTLD_LOCAL);  // kept open for the process
-  if (handle == nullptr) return std::string("cannot load ") + object.string() + ": " + dlerror();
-  *function = reinterpret_cast<ProgramFunction>(dlsym(handle, kFunctionName));
-  return *function ? "" : object.string() + " has no " + kFunctionName;
-}
-
-// Runs the compiler on `c_file` into `object`; "" or why it failed (its first lines).
-std::string RunCompiler(const std::vector<std::string>& flags, const fs::path& c_file, const fs::path& object,
-                        const fs::path& log) {
-  std::vector<std::string> args = {Compiler()};
-  args.insert(args.end(), flags.begin(), flags.end());
-  args.insert(args.end(), {"-o", object.string(), c_file.string(), "-lm"});
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  pid_t pid = 0;
-  const int spawned = posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (spawned != 0) return "cannot run the compiler " + args[0] + ": " + std::strerror(spawned);
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return "";
-  std::ifstream in(log);
-  std::string first(400, '\0');
-  in.read(first.data(), static_cast<std::streamsize>(first.size()));
-  first.resize(static_cast<size_t>(in.gcount()));
-  return args[0] + " failed: " + first;
-}
-
-// Compiles e's source into the cache (or finds it there) and loads it; "" or why not.
-std::string CompileAndLoad(const TieredProgram::Entry& e, ProgramFunction* function) {
-  const fs::path object = ObjectPath(e);
-  std::error_code error;
-  if (fs::exists(object, error) && Load(object, function).empty()) return "";
-  fs::remove(object, error);  // none, or one that does not load (a truncated file): made anew
-  fs::create_directories(object.parent_path(), error);
-  std::ostringstream unique;
-  unique << object.string() << "." << getpid() << "." << std::this_thread::get_id();
-  const fs::path c_file = unique.str() + ".c", temporary = unique.str() + ".so", log = unique.str() + ".log";
-  std::ofstream(c_file) << e.source;
-  if (!fs::exists(c_file, error)) return "cannot write " + c_file.string();
-  const std::string failed = RunCompiler(e.flags, c_file, temporary, log);
-  fs::remove(c_file, error);
-  fs::remove(log, error);
-  if (!failed.empty()) {
-    fs::remove(temporary, error);
-    return failed;
-  }
-  fs::rename(temporary, object, error);  // atomic: another process sees all of it or none
-  if (error) return "cannot rename " + temporary.string() + ": " + error.message();
-  return Load(object, function);
-}
-
 // Bitwise equality, any NaN equal to any NaN (their payloads are not the arithmetic's).
 bool SameBits(const double* a, const double* b, int n) {
   for (int k = 0; k < n; ++k) {
@@ -172,45 +70,122 @@ bool SameBits(const double* a, const double* b, int n) {
   return true;
 }
 
+// Searches the cache for, or compiles, e's object, and publishes what came of it.
+void Settle(TieredProgram::Entry& e, bool compile, const std::atomic<bool>* cancel) {
+  std::lock_guard<std::mutex> work(e.work_mutex);
+  const Tier now = e.tier.load();
+  if (now != Tier::kInterpreting && now != Tier::kQueued) return;  // settled meanwhile
+  const LoadedProgram loaded = FindOrCompile(e.source, e.flags, e.settings, compile, cancel);
+  std::lock_guard<std::mutex> state(e.state_mutex);
+  e.function = loaded.function;
+  Tier next = Tier::kInterpreting;
+  if (loaded.function != nullptr) {
+    e.why = loaded.where;
+    next = Tier::kUnverified;
+  } else if (!loaded.problem.empty()) {
+    e.why = "compiling failed: " + loaded.problem;
+    next = Tier::kGaveUp;
+  } else {
+    e.searched = true;
+  }
+  e.tier.store(next, std::memory_order_release);
+  e.settled.notify_all();
+}
+
+// One thread that searches and compiles for every entry, so that the loops go on interpreting
+// meanwhile. At exit it finishes the work under way, for at most kExitGrace (a short run's
+// compile then still fills the cache for the next), and kills what is left.
+class BackgroundCompiler {
+ public:
+  static constexpr std::chrono::seconds kExitGrace{10};
+
+  static BackgroundCompiler& Instance() {
+    static BackgroundCompiler worker;
+    return worker;
+  }
+  void Submit(std::shared_ptr<TieredProgram::Entry> entry, bool compile) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    jobs_.push_back({std::move(entry), compile});
+    if (!thread_.joinable()) thread_ = std::thread([this] { Loop(); });
+    wake_.notify_all();
+  }
+  ~BackgroundCompiler() {
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      idle_.wait_for(lock, kExitGrace, [this] { return jobs_.empty() && !busy_; });
+      cancel_ = true;
+      wake_.notify_all();
+    }
+    if (thread_.joinable()) thread_.join();
+  }
+
+ private:
+  struct Job {
+    std::shared_ptr<TieredProgram::Entry> entry;
+    bool compile;
+  };
+  void Loop() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    for (;;) {
+      wake_.wait(lock, [this] { return cancel_ || !jobs_.empty(); });
+      if (cancel_) return;
+      Job job = std::move(jobs_.front());
+      jobs_.pop_front();
+      busy_ = true;
+      lock.unlock();
+      Settle(*job.entry, job.compile, &cancel_);
+      lock.lock();
+      busy_ = false;
+      idle_.notify_all();
+    }
+  }
+  std::mutex mutex_;
+  std::condition_variable wake_, idle_;
+  std::deque<Job> jobs_;
+  bool busy_ = false;
+  std::atomic<bool> cancel_{false};
+  std::thread thread_;
+};
+
+void Queue(const std::shared_ptr<TieredProgram::Entry>& e, bool compile) {
+  Tier expected = Tier::kInterpreting;
+  if (e->tier.compare_exchange_strong(expected, Tier::kQueued)) BackgroundCompiler::Instance().Submit(e, compile);
+}
+
 std::shared_ptr<TieredProgram::Entry> EntryFor(const std::string& source, int operations) {
   static std::mutex mutex;
   static std::unordered_map<std::string, std::shared_ptr<TieredProgram::Entry>> entries;
+  const CompileSettings settings = CurrentCompileSettings();
   const std::vector<std::string> flags = Flags(operations);
-  std::string flag_text;
-  for (const std::string& f : flags) flag_text += " " + f;
-  const std::string key = Hash(source + "\n" + Compiler() + flag_text);
+  std::string identity = ModeName(settings.mode) + "\n" + settings.cache_folder.string() + "\n";
+  for (const std::string& word : CompilerWords(settings)) identity += word + " ";
   std::lock_guard<std::mutex> lock(mutex);
-  std::shared_ptr<TieredProgram::Entry>& e = entries[key];
-  if (e && e->source == source) return e;
-  auto fresh = std::make_shared<TieredProgram::Entry>();
-  fresh->source = source;
-  fresh->key = key;
-  fresh->flags = flags;
-  fresh->mode = CompileMode();
-  if (!e) e = fresh;  // (a hash collision keeps its own entry, unshared)
-  // An object an earlier process compiled is loaded at once.
-  std::error_code error;
-  if (fresh->mode != Mode::kOff && fs::exists(ObjectPath(*fresh), error) &&
-      Load(ObjectPath(*fresh), &fresh->function).empty()) {
-    fresh->why = ObjectPath(*fresh).string();
-    fresh->tier = Tier::kUnverified;
-  }
-  return fresh;
+  std::shared_ptr<TieredProgram::Entry>& e = entries[identity + "\n" + source];
+  if (e) return e;
+  e = std::make_shared<TieredProgram::Entry>();
+  e->source = source;
+  e->flags = flags;
+  e->settings = settings;
+  if (settings.mode == Mode::kWhenItPays) Queue(e, false);  // an object an earlier process compiled
+  return e;
 }
 
 }  // namespace
 
 TieredProgram::TieredProgram(StraightLineProgram program)
     : program_(std::make_shared<const StraightLineProgram>(std::move(program))),
-      entry_(EntryFor(program_->CSource(kFunctionName), program_->operations())) {}
+      entry_(EntryFor(program_->CSource(kProgramFunctionName), program_->operations())) {}
 
 bool TieredProgram::CompileNow() const {
-  std::lock_guard<std::mutex> lock(entry_->mutex);
-  if (entry_->tier != Tier::kInterpreting) return entry_->tier != Tier::kGaveUp;
-  const std::string failed = CompileAndLoad(*entry_, &entry_->function);
-  entry_->why = failed.empty() ? ObjectPath(*entry_).string() : "compiling failed: " + failed;
-  entry_->tier = failed.empty() ? Tier::kUnverified : Tier::kGaveUp;
-  return failed.empty();
+  AwaitBackgroundWork();
+  Settle(*entry_, true, nullptr);
+  const Tier tier = entry_->tier.load();
+  return tier == Tier::kUnverified || tier == Tier::kCompiled;
+}
+
+void TieredProgram::AwaitBackgroundWork() const {
+  std::unique_lock<std::mutex> lock(entry_->state_mutex);
+  entry_->settled.wait(lock, [&] { return entry_->tier.load() != Tier::kQueued; });
 }
 
 void TieredProgram::Run(const double* inputs, double* outputs) const {
@@ -230,7 +205,7 @@ bool TieredProgram::RunCompiled(const double* inputs, double* outputs) const {
     Verify(inputs, outputs);
     return true;
   }
-  if (tier == Tier::kInterpreting && e.mode != Mode::kOff) Account();
+  if ((tier == Tier::kInterpreting || tier == Tier::kQueued) && e.settings.mode != Mode::kOff) Account();
   return false;
 }
 
@@ -239,7 +214,7 @@ void TieredProgram::Verify(const double* inputs, double* outputs) const {
   thread_local std::vector<double> scratch;
   program_->Run(inputs, outputs, &scratch);
   Entry& e = *entry_;
-  std::lock_guard<std::mutex> lock(e.mutex);
+  std::lock_guard<std::mutex> lock(e.state_mutex);
   if (e.tier != Tier::kUnverified) return;
   std::vector<double> compiled(static_cast<size_t>(program_->outputs()));
   e.function(inputs, compiled.data());
@@ -248,28 +223,32 @@ void TieredProgram::Verify(const double* inputs, double* outputs) const {
   e.tier.store(same ? Tier::kCompiled : Tier::kGaveUp, std::memory_order_release);
 }
 
-// Counts one interpreted run; compiles once the interpreted work has reached kCompileWork.
+// Counts one interpreted run. Mode now compiles at the first, waiting for the compiler; auto
+// queues the compile once the interpreted work has reached kCompileWork and the cache has
+// been searched in vain.
 void TieredProgram::Account() const {
   Entry& e = *entry_;
   const long long done = e.work.fetch_add(program_->operations(), std::memory_order_relaxed);
-  if (e.mode != Mode::kNow && done + program_->operations() < kCompileWork) return;
-  // One thread compiles; the others go on interpreting meanwhile.
-  std::unique_lock<std::mutex> lock(e.mutex, std::try_to_lock);
-  if (!lock || e.tier != Tier::kInterpreting) return;
-  const std::string failed = CompileAndLoad(e, &e.function);
-  e.why = failed.empty() ? ObjectPath(e).string() : "compiling failed: " + failed;
-  e.tier.store(failed.empty() ? Tier::kUnverified : Tier::kGaveUp, std::memory_order_release);
+  if (e.settings.mode == Mode::kNow) {
+    std::unique_lock<std::mutex> lock(e.work_mutex, std::try_to_lock);  // the others interpret meanwhile
+    if (!lock || e.tier != Tier::kInterpreting) return;
+    lock.unlock();
+    Settle(e, true, nullptr);
+    return;
+  }
+  if (done + program_->operations() >= kCompileWork && e.searched.load()) Queue(entry_, true);
 }
 
 std::string TieredProgram::runner() const {
-  std::lock_guard<std::mutex> lock(entry_->mutex);
+  std::lock_guard<std::mutex> lock(entry_->state_mutex);
   switch (entry_->tier.load()) {
     case Tier::kCompiled: return "compiled (" + entry_->why + ")";
     case Tier::kUnverified: return "compiled, not yet checked against the interpreter (" + entry_->why + ")";
     case Tier::kGaveUp: return "interpreted: " + entry_->why;
+    case Tier::kQueued: return "interpreted (compiling in the background)";
     case Tier::kInterpreting: break;
   }
-  return entry_->mode == Mode::kOff ? "interpreted (PPCBED_COMPILE=off)" : "interpreted (not yet worth compiling)";
+  return entry_->settings.mode == Mode::kOff ? "interpreted (compiling is off)" : "interpreted (not yet worth compiling)";
 }
 
 }  // namespace ppcbed

@@ -18,6 +18,7 @@
 #include <thread>
 #include <vector>
 
+#include "compile_settings.h"
 #include "mujoco_error.h"
 #include "signals.h"
 
@@ -109,9 +110,10 @@ inline CommandResult RunPpcbed(const std::string& args) { return RunShell(std::s
 // Whether `program` is on the PATH (tests of external tools skip, saying so, without it).
 inline bool OnPath(const std::string& program) { return RunShell("command -v " + program).code == 0; }
 
-// Starts `ppcbed <args>`, waits until `started()` holds (at most 3 s), sends SIGINT and
-// returns the exit code (-1 if it did not exit normally).
-inline int InterruptPpcbed(const std::vector<std::string>& args, const std::function<bool()>& started) {
+// Starts `ppcbed <args>`, waits until `started()` holds (at most 30 s, for a loaded machine),
+// sends `signal` (SIGINT unless said) and returns the exit code (-1 if it did not exit normally).
+inline int InterruptPpcbed(const std::vector<std::string>& args, const std::function<bool()>& started,
+                           int signal = SIGINT) {
   const pid_t child = fork();
   if (child < 0) return -2;
   if (child == 0) {
@@ -122,12 +124,34 @@ inline int InterruptPpcbed(const std::vector<std::string>& args, const std::func
     execv(PPCBED_EXECUTABLE, argv.data());
     _exit(127);
   }
-  for (int i = 0; i < 300 && !started(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  kill(child, SIGINT);
+  for (int i = 0; i < 3000 && !started(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  kill(child, signal);
   int status = 0;
   waitpid(child, &status, 0);
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
+
+// Compiled-program settings for one test: `cache` as the cache folder, mode `mode`, the build's
+// compiler unless `compiler` names one; the process's earlier settings come back afterwards.
+class ScopedCompileSettings {
+ public:
+  explicit ScopedCompileSettings(const std::filesystem::path& cache,
+                                 CompileSettings::Mode mode = CompileSettings::Mode::kWhenItPays,
+                                 std::vector<std::string> compiler = {})
+      : before_(CurrentCompileSettings()) {
+    CompileSettings settings = CompileSettings::Defaults();
+    settings.cache_folder = cache;
+    settings.mode = mode;
+    settings.compiler = std::move(compiler);
+    SetCompileSettings(settings);
+  }
+  ~ScopedCompileSettings() { SetCompileSettings(before_); }
+  ScopedCompileSettings(const ScopedCompileSettings&) = delete;
+  ScopedCompileSettings& operator=(const ScopedCompileSettings&) = delete;
+
+ private:
+  CompileSettings before_;
+};
 
 // Any MuJoCo warning raised during a test is a failure, as in MuJoCo's own test suite.
 class MujocoTest : public ::testing::Test {

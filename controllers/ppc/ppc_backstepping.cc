@@ -15,7 +15,8 @@ std::string Quote(double x) { return FormatDouble(x); }
 
 void RequirePositive(double x, const std::string& key, const std::string& unit) {
   if (!(x > 0) || !std::isfinite(x)) {
-    throw ParameterError(key, "must be a positive number" + unit + " (got " + Quote(x) + ")");
+    throw ParameterError(key, std::string(std::isinf(x) ? "must be a finite positive number" : "must be a positive number") +
+                                  unit + " (got " + Quote(x) + ")");
   }
 }
 
@@ -291,6 +292,13 @@ void PpcBackstepping::WriteSignals(const Envelope& env, const RecursionResult& f
   for (int i = 0; i < n_; ++i) signal[slots_.z + i] = f.violated ? 0.0 : f.z[i];
   for (int i = 0; i + 1 < n_; ++i) signal[slots_.alpha + i] = f.violated ? 0.0 : f.alpha[i];
   signal.segment(slots_.theta_hat, r_) = s.head(r_);
+}
+
+std::vector<std::string> PpcBackstepping::Runners() const {
+  std::vector<std::string> runners;
+  if (recursion_->operations() > 0) runners.push_back("recursion: " + recursion_->program().runner());
+  if (envelope_->program() != nullptr) runners.push_back("envelope: " + envelope_->program()->runner());
+  return runners;
 }
 
 }  // namespace ppcbed::ppc

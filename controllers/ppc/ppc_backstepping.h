@@ -116,6 +116,7 @@ class PpcBackstepping final : public Controller {
   // μ0 of (8) from the initial state (sappc).
   double InitialMu0(const ControlContext& context) const;
   const PpcParams& params() const { return params_; }
+  std::vector<std::string> Runners() const override;
   const BacksteppingRecursion& recursion() const { return *recursion_; }
   const DecayEnvelope& envelope() const { return *envelope_; }  // its program size (bench)
 

@@ -2,6 +2,7 @@
 # subcommands.h) and the small layer they share (exit codes, stop signals, video flags,
 # progress, running several runs with a video). The executable is thin.
 add_library(ppcbed_cli
+  cache_command.cc
   cli_app.cc
   compare_command.cc
   exit_codes.cc

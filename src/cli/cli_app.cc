@@ -1,14 +1,20 @@
 #include "cli_app.h"
 
 #include <CLI/CLI.hpp>
+#include <fcntl.h>
+#include <signal.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <iostream>
 #include <string>
 #include <vector>
 
+#include "compile_settings.h"
 #include "exit_codes.h"
+#include "input_error.h"
 #include "mujoco_error.h"
+#include "stop_signal.h"
 #include "subcommands.h"
 #include "yaml_section.h"  // NearestWord
 
@@ -30,15 +36,44 @@ bool RejectUnknownCommand(int argc, char** argv, const std::vector<Subcommand>& 
   return true;
 }
 
+// A closed stdin, stdout or stderr would be handed to the next file opened (trace.csv would
+// become stderr and receive MuJoCo's warnings): they are opened on /dev/null first. A reader
+// that leaves early (`| head`) must not kill a run before its files are written: printing
+// then fails quietly instead of raising SIGPIPE.
+void GuardStandardStreams() {
+  for (int fd = 0; fd <= 2; ++fd) {
+    if (fcntl(fd, F_GETFD) == -1 && errno == EBADF && open("/dev/null", O_RDWR) != fd) std::abort();
+  }
+  signal(SIGPIPE, SIG_IGN);
+}
+
+// The compiled-program settings from the environment (PPCBED_COMPILE, …), with the stop flag
+// and a warning on stderr; false (after saying why) when a variable is malformed.
+bool SetCompileSettingsFromEnvironment() {
+  try {
+    CompileSettings settings = CompileSettingsFromEnvironment();
+    settings.stop = StopFlag();
+    settings.warn = [](const std::string& message) { std::cerr << "ppcbed: warning: " << message << "\n"; };
+    SetCompileSettings(settings);
+    return true;
+  } catch (const InputError& error) {
+    std::cerr << "ppcbed: " << error.what() << "\n";
+    return false;
+  }
+}
+
 }  // namespace
 
 int RunCli(int argc, char** argv) {
+  GuardStandardStreams();
   InstallMujocoHandlers();
+  if (!SetCompileSettingsFromEnvironment()) return kExitBadInput;
   CLI::App app{"ppcbed: a MuJoCo testbed for prescribed performance control under input saturation"};
   app.require_subcommand(1);
   const std::vector<Subcommand> subcommands = {
       AddRunCommand(app),   AddCompareCommand(app),    AddListCommand(app), AddPaperCommand(app),
       AddSweepCommand(app), AddSweepMergeCommand(app), AddLeagueCommand(app), AddPlotCommand(app), AddTableCommand(app),
+      AddCacheCommand(app),
   };
   if (RejectUnknownCommand(argc, argv, subcommands)) return kExitBadInput;
   try {

@@ -18,4 +18,6 @@ const std::atomic<bool>* CatchStopSignals() {
   return &stop_requested;
 }
 
+const std::atomic<bool>* StopFlag() { return &stop_requested; }
+
 }  // namespace ppcbed

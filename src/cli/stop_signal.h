@@ -8,5 +8,7 @@ namespace ppcbed {
 
 // Installs the handlers (once) and returns the flag they set.
 const std::atomic<bool>* CatchStopSignals();
+// The same flag, without installing the handlers (false until a caught signal sets it).
+const std::atomic<bool>* StopFlag();
 
 }  // namespace ppcbed

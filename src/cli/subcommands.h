@@ -25,5 +25,6 @@ Subcommand AddSweepMergeCommand(CLI::App& app);
 Subcommand AddLeagueCommand(CLI::App& app);
 Subcommand AddPlotCommand(CLI::App& app);
 Subcommand AddTableCommand(CLI::App& app);
+Subcommand AddCacheCommand(CLI::App& app);
 
 }  // namespace ppcbed

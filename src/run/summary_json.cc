@@ -88,6 +88,10 @@ std::string SummaryJson(const PreparedRun& run, const RunMetrics& m, double wall
   for (const auto& s : m.final_signals) final_signals[s.name] = JsonNumber(s.value);
   j["final_signals"] = final_signals;
   j["wall_time_s"] = wall_time_s;
+  // Interpreted or compiled: the same bits either way, so like the wall time it varies.
+  std::string programs;
+  for (const std::string& r : run.controller->Runners()) programs += (programs.empty() ? "" : "; ") + r;
+  j["programs"] = programs;
   j["video"] = VideoJson(video);
   return j.dump(2) + "\n";
 }

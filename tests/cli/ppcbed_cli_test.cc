@@ -100,27 +100,75 @@ TEST(PpcbedCliTest, TablesStateThePlantsUnits) {
 }
 
 // The recursion program compiled in one process is loaded by the next (not compiled again), a
-// broken cached object is made anew, and the trace is the same bytes as with compiling off.
+// broken or truncated cached object is made anew (a truncated one used to crash every later run
+// with SIGBUS), and the trace is the same bytes as with compiling off; summary.json says how
+// the programs ran.
 TEST(PpcbedCliTest, CompiledControlLawsAreCachedAndGiveTheSameTrace) {
   const fs::path cache = Out("program_cache"), off = Out("compile_off"), first = Out("compile_first"),
-                 second = Out("compile_second"), third = Out("compile_third");
+                 second = Out("compile_second"), third = Out("compile_third"), fourth = Out("compile_fourth");
   const std::string run = "run " + SourcePath("scenarios/msd_lag/e3_sappc.yaml") + " --set duration=1 --out ";
   const std::string env = "PPCBED_CACHE_DIR=" + cache.string() + " PPCBED_COMPILE=";
   ASSERT_EQ(ppcbed::testing::RunShell(env + "off " PPCBED_EXECUTABLE " " + run + off.string()).code, 0);
   ASSERT_EQ(ppcbed::testing::RunShell(env + "now " PPCBED_EXECUTABLE " " + run + first.string()).code, 0);
   std::vector<fs::path> objects;
-  for (const auto& f : fs::directory_iterator(cache)) objects.push_back(f.path());
-  ASSERT_EQ(objects.size(), 2u) << "the recursion's object and the envelope's, no leftovers";
+  int records = 0;
+  for (const auto& f : fs::directory_iterator(cache)) {
+    if (f.path().extension() == ".so") objects.push_back(f.path());
+    records += f.path().extension() == ".sum";
+  }
+  ASSERT_EQ(objects.size(), 2u) << "the recursion's object and the envelope's";
+  EXPECT_EQ(records, 2) << "each with its record, and no leftovers";
   const auto compiled_at = fs::last_write_time(objects[0]), other_at = fs::last_write_time(objects[1]);
   ASSERT_EQ(ppcbed::testing::RunShell(env + "now " PPCBED_EXECUTABLE " " + run + second.string()).code, 0);
   EXPECT_EQ(fs::last_write_time(objects[0]), compiled_at) << "loaded from the cache, not compiled again";
   EXPECT_EQ(fs::last_write_time(objects[1]), other_at);
+  const std::string summary = ppcbed::testing::Slurp(second / "summary.json");
+  EXPECT_NE(summary.find("\"programs\": \"recursion: compiled (" + cache.string()), std::string::npos) << summary;
+  EXPECT_NE(ppcbed::testing::Slurp(off / "summary.json").find("recursion: interpreted (compiling is off)"),
+            std::string::npos);
   std::ofstream(objects[0], std::ios::trunc) << "not an object";
   ASSERT_EQ(ppcbed::testing::RunShell(env + "now " PPCBED_EXECUTABLE " " + run + third.string()).code, 0);
-  EXPECT_GT(fs::file_size(objects[0]), 1000u) << "the broken object was compiled anew";
+  EXPECT_GT(fs::file_size(objects[0]), 4000u) << "the broken object was compiled anew";
+  for (const fs::path& object : objects) fs::resize_file(object, 4000);  // an interrupted copy, a full disk
+  // A cut-off object is never loaded (dlopen would raise SIGBUS): the run interprets, then compiles anew.
+  const Result truncated = ppcbed::testing::RunShell(env + "auto " PPCBED_EXECUTABLE " " + run + fourth.string());
+  ASSERT_EQ(truncated.code, 0) << truncated.output;
   const std::string trace = ppcbed::testing::Slurp(off / "trace.csv");
-  for (const fs::path& out : {first, second, third}) EXPECT_EQ(ppcbed::testing::Slurp(out / "trace.csv"), trace) << out;
+  for (const fs::path& out : {first, second, third, fourth}) EXPECT_EQ(ppcbed::testing::Slurp(out / "trace.csv"), trace) << out;
+  const Result info = ppcbed::testing::RunShell(env + "off " PPCBED_EXECUTABLE " cache info");
+  EXPECT_NE(info.output.find("folder: " + cache.string()), std::string::npos) << info.output;
+  const Result clean = ppcbed::testing::RunShell(env + "off " PPCBED_EXECUTABLE " cache clean");
+  EXPECT_NE(clean.output.find("removed 2 compiled programs"), std::string::npos) << clean.output;
   fs::remove_all(cache);
+}
+
+// A hung compiler neither hangs the run nor makes it deaf to SIGINT/SIGTERM: the stop kills the
+// compiler and the run ends interrupted, with its files.
+TEST(PpcbedCliTest, AStopDuringAHungCompileEndsTheRun) {
+  const fs::path cache = Out("program_cache_hung"), out = Out("compile_hung"), tools = Out("hung_tools");
+  fs::create_directories(tools);
+  const fs::path compiler = tools / "hung-cc", started = tools / "started";
+  std::ofstream(compiler) << "#!/bin/sh\ncase \"$1\" in --version|-dumpmachine) exec " PPCBED_TEST_C_COMPILER
+                             " \"$1\";; esac\ntouch " << started.string() << "\nexec sleep 600\n";
+  fs::permissions(compiler, fs::perms::owner_all);
+  setenv("PPCBED_CACHE_DIR", cache.c_str(), 1);
+  setenv("PPCBED_COMPILE", "now", 1);
+  setenv("PPCBED_CC", compiler.c_str(), 1);
+  const int code = ppcbed::testing::InterruptPpcbed(
+      {"run", SourcePath("scenarios/paper/e3_sappc.yaml"), "--out", out.string(), "--set", "duration=1"},
+      [&] { return fs::exists(started); });
+  unsetenv("PPCBED_CACHE_DIR");
+  unsetenv("PPCBED_COMPILE");
+  unsetenv("PPCBED_CC");
+  ASSERT_TRUE(fs::exists(started)) << "the compiler was not started";
+  EXPECT_EQ(code, 130);
+  EXPECT_NE(ppcbed::testing::Slurp(out / "summary.json").find("\"status\": \"interrupted\""), std::string::npos);
+}
+
+TEST(PpcbedCliTest, MalformedCompileSettingsAreRefusedByName) {
+  const Result r = ppcbed::testing::RunShell("PPCBED_COMPILE=yes " PPCBED_EXECUTABLE " cache info");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("PPCBED_COMPILE: 'yes' is not one of off, auto, now"), std::string::npos) << r.output;
 }
 
 size_t Count(const std::string& text, const std::string& what) {
@@ -153,8 +201,10 @@ void ExpectThePaperFigures(const fs::path& out, const nlohmann::json& figures) {
 
 TEST(PpcbedCliTest, PaperWritesTheComparisonAndEveryRun) {
   const fs::path out = Out("paper");
-  // An earlier, interrupted paper's runs: refused without --force, removed with it.
+  // An earlier, interrupted paper's runs (listed as a paper lists them): refused without
+  // --force, removed with it.
   fs::create_directories(out / "runs" / "e9_stale_run");
+  std::ofstream(out / "runs" / ".ppcbed-paper-runs") << "e9_stale_run\n";
   const Result refused = Ppcbed("paper --out " + out.string());
   EXPECT_EQ(refused.code, 2);
   EXPECT_NE(refused.output.find("holds the runs of an earlier paper"), std::string::npos) << refused.output;

@@ -152,7 +152,7 @@ TEST_P(RecursionProgramTest, GivesTheNestedDualsResultsInterpretedAndCompiled) {
   const int n = std::get<0>(GetParam());
   const bool damping = std::get<1>(GetParam());
   const std::filesystem::path cache = testing::TempOut("recursion_cache");
-  setenv("PPCBED_CACHE_DIR", cache.c_str(), 1);
+  const testing::ScopedCompileSettings compile(cache);
   const BacksteppingRecursion rec(Design(n, damping));
   const int r = rec.parameters();
   for (const bool compiled : {false, true}) {
@@ -171,7 +171,6 @@ TEST_P(RecursionProgramTest, GivesTheNestedDualsResultsInterpretedAndCompiled) {
     }
   }
   EXPECT_EQ(rec.program().runner().rfind("compiled (", 0), 0u) << rec.program().runner();
-  unsetenv("PPCBED_CACHE_DIR");
 }
 
 INSTANTIATE_TEST_SUITE_P(Orders, RecursionProgramTest,

@@ -50,7 +50,7 @@ class DecayEnvelopeProgramTest : public ::testing::TestWithParam<int> {};
 TEST_P(DecayEnvelopeProgramTest, CompiledGivesTheDualsResultsOnEveryBranch) {
   const int n = GetParam();
   const std::filesystem::path cache = testing::TempOut("envelope_cache");
-  setenv("PPCBED_CACHE_DIR", cache.c_str(), 1);
+  const testing::ScopedCompileSettings compile(cache);
   std::mt19937 rng(40 + n);
   std::uniform_real_distribution<double> u(-1, 1);
   int laws = 0;
@@ -84,7 +84,6 @@ TEST_P(DecayEnvelopeProgramTest, CompiledGivesTheDualsResultsOnEveryBranch) {
   }
   EXPECT_EQ(laws == 0, n == 1) << "n = 1 keeps no program";
   EXPECT_GE(laws, n == 1 ? 0 : 8) << "at n ≥ 2 every sappc reading keeps a program";
-  unsetenv("PPCBED_CACHE_DIR");
 }
 
 INSTANTIATE_TEST_SUITE_P(Orders, DecayEnvelopeProgramTest, ::testing::Values(1, 2, 3, 4),
