@@ -1,5 +1,9 @@
 #include "output_file.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -8,10 +12,36 @@
 
 namespace ppcbed {
 
+namespace {
+
+// Never through a link: a trace.csv.partial left as a link to elsewhere would write outside the
+// folder. A partial file is ppcbed's own name, so a stale one (a killed run's, or a link) is
+// removed and the file made anew (O_EXCL).
+int OpenForWriting(const std::string& path, OutputFile::Mode mode) {
+  int flags = O_WRONLY | O_CREAT | O_NOFOLLOW | O_CLOEXEC;
+  if (mode == OutputFile::Mode::kAppend) flags |= O_APPEND;
+  if (mode == OutputFile::Mode::kTruncate) flags |= O_TRUNC;
+  if (mode == OutputFile::Mode::kAtomic) {
+    struct stat st;
+    if (lstat(path.c_str(), &st) == 0 && !S_ISDIR(st.st_mode)) unlink(path.c_str());
+    flags |= O_EXCL;
+  }
+  return open(path.c_str(), flags, 0644);
+}
+
+}  // namespace
+
 OutputFile::OutputFile(std::string path, Mode mode, std::string partial) : path_(std::move(path)) {
   if (mode == Mode::kAtomic) partial_ = partial.empty() ? path_ + ".partial" : std::move(partial);
-  file_ = std::fopen(current_path().c_str(), mode == Mode::kAppend ? "ab" : "wb");
-  if (file_ == nullptr) throw IoError("cannot write '" + current_path() + "': " + std::strerror(errno));
+  const int fd = OpenForWriting(current_path(), mode);
+  file_ = fd < 0 ? nullptr : fdopen(fd, mode == Mode::kAppend ? "ab" : "wb");
+  if (file_ == nullptr) {
+    const int reason = errno;
+    if (fd >= 0) close(fd);
+    throw IoError("cannot write '" + current_path() + "': " +
+                  (reason == ELOOP ? std::string("it is a symbolic link, which ppcbed does not write through")
+                                   : std::strerror(reason)));
+  }
   std::setvbuf(file_, nullptr, _IOFBF, 1 << 20);
 }
 

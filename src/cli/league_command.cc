@@ -6,14 +6,18 @@
 #include <iostream>
 #include <memory>
 
+#include "config_error.h"
 #include "csv.h"
+#include "input_error.h"
 #include "league_suite.h"
+#include "mujoco_error.h"
 #include "league_table.h"
 #include "reports.h"
 #include "output_file.h"
 #include "run_folder.h"
 #include "stop_signal.h"
 #include "subcommands.h"
+#include "summary_json.h"
 #include "sweep_command.h"
 #include "sweep_grid.h"
 #include "sweep_merge_command.h"
@@ -37,6 +41,54 @@ SweepOptions TaskSweep(const LeagueOptions& o, const LeagueTask& task) {
   s.out_dir = (fs::path(o.out_dir) / task.name).string();
   s.stop = o.stop;
   return s;
+}
+
+// Every shard of every task was made by this suite: the same scenario, sets and grid (the
+// quick grid under --quick). Checked for all before anything is merged.
+void CheckShardsAgainstSuite(const LeagueOptions& o, const LeagueSuite& suite) {
+  for (const auto& dir : o.merge) {
+    if (dir.empty()) throw ConfigError("--merge: an empty folder name in the list; give the shard folders, comma-separated");
+  }
+  for (const auto& task : suite.tasks) {
+    SweepOptions expected = TaskSweep(o, task);
+    const SweepIdentity identity = IdentityOf(expected);
+    for (const auto& dir : o.merge) {
+      const fs::path manifest_path = fs::path(dir) / task.name / "sweep.json";
+      if (!fs::exists(manifest_path)) {
+        throw InputError("--merge: shard '" + dir + "' has no task '" + task.name + "' (" + manifest_path.string() +
+                         " is missing)");
+      }
+      const Json manifest = ReadJsonFile(manifest_path.string());
+      std::string differs;
+      if (manifest.value("scenario", "") != identity.scenario) differs = "scenario";
+      else if (manifest.value("sets", std::vector<std::string>{}) != identity.sets) differs = "sets";
+      else if (!manifest.contains("grid") || manifest["grid"].dump() != identity.grid_json) differs = "grid or controllers";
+      if (!differs.empty()) {
+        throw InputError("--merge: shard '" + dir + "', task '" + task.name + "' was run with another " + differs +
+                         " than " + o.suite + (o.quick ? " --quick" : "") + " states; merge shards of this suite only");
+      }
+    }
+  }
+}
+
+// Every task's sweep checked before the first run (the grids, the quick grid too, and each
+// controller's first point): a mistake in the last task is found before the first one runs,
+// and named with the suite's file, line and task.
+void CheckTasks(const LeagueOptions& o, const LeagueSuite& suite) {
+  for (const auto& task : suite.tasks) {
+    try {
+      SweepOptions sweep = TaskSweep(o, task);
+      CheckSweep(sweep);
+      if (task.quick_grid != task.grid) {
+        sweep.grids = task.quick_grid;
+        CheckSweep(sweep);
+      }
+    } catch (const InputError& error) {  // ConfigError too
+      throw ConfigError(task.where + ": task '" + task.name + "': " + error.what());
+    } catch (const MujocoError& error) {
+      throw ConfigError(task.where + ": task '" + task.name + "': " + error.what());
+    }
+  }
 }
 
 // The tables from the tasks' sweep.csv files, written beside them.
@@ -64,6 +116,8 @@ int RunLeague(const LeagueOptions& o) {
   }
   const bool one_shard = ParseShard(o.shard).count == 1;
   if (!o.merge.empty() && !one_shard) throw ConfigError("--merge joins shards: give it without --shard");
+  if (!o.merge.empty()) CheckShardsAgainstSuite(o, suite);
+  if (o.merge.empty()) CheckTasks(o, suite);
   ClaimOutputFolder(o.out_dir, {"league.md", "league.json", "report.html"}, o.force || o.resume, "a league",
                     "pass --resume to continue it or --force to replace it");
   for (const auto& task : suite.tasks) {
@@ -92,7 +146,7 @@ Subcommand AddLeagueCommand(CLI::App& app) {
   auto o = std::make_shared<LeagueOptions>();
   CLI::App* league = app.add_subcommand("league", "rank every controller of a suite on every task by the task's spec");
   league->add_option("suite", o->suite, "suite YAML file (benchmarks/…)")->required();
-  league->add_option("--threads", o->threads, "worker threads (default: the core count)");
+  league->add_option("--threads", o->threads, "worker threads (default: the core count)")->check(CLI::NonNegativeNumber);
   league->add_option("--shard", o->shard, "run slice i/N of every task's grid");
   league->add_option("--merge", o->merge, "join the shard folders of earlier --shard calls (comma-separated)")
       ->delimiter(',');

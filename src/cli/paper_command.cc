@@ -249,17 +249,10 @@ int RunExperiments(const PaperOptions& options) {
   for (const char* fig : {"fig1", "fig2", "fig3", "fig4"}) {
     for (const char* ext : {".pdf", ".svg", ".png"}) marks.push_back(std::string(fig) + ext);
   }
-  ClaimOutputFolder(options.out_dir, marks, options.force, "a paper run",
-                    "choose another --out or pass --force");
-  // An earlier paper's runs (finished or interrupted) must not stay beside this one's.
-  if (fs::exists(out / "runs")) {
-    if (!options.force) {
-      throw InputError("output folder '" + options.out_dir + "' holds the runs of an earlier paper (runs/); " +
-                       "choose another --out or pass --force to replace them");
-    }
-    fs::remove_all(out / "runs");
-  }
-  fs::create_directories(out / "runs");
+  // runs/ first: a refusal there must come before --force has removed anything.
+  ClaimOutputFolder(options.out_dir, {}, false, "a paper run");
+  ClaimPaperRunsFolder(options.out_dir, options.force);
+  ClaimOutputFolder(options.out_dir, marks, options.force, "a paper run", "choose another --out or pass --force");
   PaperRunner runner(options);
   PaperResults results = RunAll(runner);
   results.figures = WritePaperFigures(options.out_dir, results.runs);

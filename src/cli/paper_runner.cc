@@ -2,7 +2,11 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <set>
 
+#include "input_error.h"
+#include "io_error.h"
 #include "prepared_run.h"
 #include "run_folder.h"
 
@@ -10,6 +14,23 @@ namespace ppcbed {
 namespace fs = std::filesystem;
 
 namespace {
+
+constexpr const char* kPaperRunList = ".ppcbed-paper-runs";
+
+std::set<std::string> ListedPaperRuns(const fs::path& runs) {
+  std::set<std::string> listed;
+  std::ifstream in(runs / kPaperRunList);
+  for (std::string id; std::getline(in, id);) {
+    if (!id.empty() && id.find('/') == std::string::npos && id != "." && id != "..") listed.insert(id);
+  }
+  return listed;
+}
+
+void ListPaperRun(const fs::path& runs, const std::string& id) {
+  std::ofstream out(runs / kPaperRunList, std::ios::app);
+  out << id << "\n";
+  if (!out.flush()) throw IoError("cannot write '" + (runs / kPaperRunList).string() + "'");
+}
 
 // Overrides that select an engine for a scenario written for either.
 std::vector<std::string> EngineSets(const std::string& engine) {
@@ -58,6 +79,7 @@ PaperRun PaperRunner::Run(const std::string& experiment, const std::string& cont
   const std::string x0_text = experiment == "e1" || experiment == "e2" ? FormatDouble(x0) : "";
   PaperRun r{PaperRunId(experiment, controller, engine, x0_text, variant), experiment, controller, engine, x0, {}, 0, {}};
   const std::string dir = RunFolder(r.id);
+  ListPaperRun(fs::path(options_.out_dir) / "runs", r.id);
   PrepareOutputFolder(dir, true);
   if (options_.stop != nullptr && options_.stop->load()) throw PaperInterrupted{};
   r.metrics = ExecuteRun(run, dir, options_.stop).metrics;
@@ -78,6 +100,29 @@ RunStatus PaperRunner::Survives(const std::string& controller, double x0, const 
   const RunStatus status = SimulatePrepared(run, nullptr, options_.stop).status;
   if (status == RunStatus::kInterrupted) throw PaperInterrupted{};
   return status;
+}
+
+void ClaimPaperRunsFolder(const std::string& out_dir, bool force) {
+  const fs::path runs = fs::path(out_dir) / "runs";
+  std::error_code error;
+  if (fs::exists(runs, error)) {
+    const std::set<std::string> listed = ListedPaperRuns(runs);
+    for (const auto& entry : fs::directory_iterator(runs, error)) {
+      const std::string name = entry.path().filename().string();
+      if (name != kPaperRunList && listed.count(name) == 0) {
+        throw InputError("output folder '" + out_dir + "': runs/ holds '" + name +
+                         "', which no paper run wrote; ppcbed never removes it: choose another --out or move it away");
+      }
+    }
+    if (!listed.empty() && !force) {
+      throw InputError("output folder '" + out_dir + "' holds the runs of an earlier paper (runs/); choose another --out "
+                       "or pass --force to replace them (only the runs that paper listed are removed)");
+    }
+    for (const std::string& id : listed) fs::remove_all(runs / id, error);
+    fs::remove(runs / kPaperRunList, error);
+  }
+  fs::create_directories(runs, error);
+  if (error) throw IoError("cannot create '" + runs.string() + "': " + error.message());
 }
 
 std::string PaperRunId(const std::string& experiment, const std::string& controller, const std::string& engine,

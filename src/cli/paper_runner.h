@@ -48,6 +48,12 @@ class PaperRunner {
   const PaperOptions& options_;
 };
 
+// <out>/runs/ holds what a paper wrote and, possibly, the user's own files: the run folders a
+// paper made are listed in runs/.ppcbed-paper-runs as they are made, and only those are ever
+// removed. Makes runs/ ready for a new paper: refuses (InputError) runs/ holding an earlier
+// paper's runs without `force`, and one holding anything no paper listed whatever `force` says.
+void ClaimPaperRunsFolder(const std::string& out_dir, bool force);
+
 // The run id: e3_sappc_mujoco, e1_gppc_ode_x0.5, …
 std::string PaperRunId(const std::string& experiment, const std::string& controller, const std::string& engine,
                        const std::string& x0_text, const std::string& variant = "");

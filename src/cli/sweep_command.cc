@@ -2,7 +2,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <filesystem>
 #include <fstream>
@@ -93,15 +95,33 @@ constexpr int kMaxThreadsPerCore = 8;
 void RequireBoundedSweep(const SweepOptions& o, const SweepPlan& plan) {
   const double runs = static_cast<double>(plan.grid.size()) / plan.shard.count;
   if (runs > kMaxRunsPerShard) {
-    throw ConfigError("--grid: " + FormatSignificant(runs, 3) + " runs in this shard (grid points × controllers" +
+    throw ConfigError("--grid: " + FormatCount(std::ceil(runs)) + " runs in this shard (grid points × controllers" +
                       (plan.shard.count > 1 ? " / shards" : "") + "), more than the limit of " +
-                      FormatDouble(kMaxRunsPerShard) + "; split the sweep with --shard i/N or coarsen an axis");
+                      FormatCount(kMaxRunsPerShard) + "; split the sweep with --shard i/N or coarsen an axis");
   }
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   if (o.threads > kMaxThreadsPerCore * cores) {
     throw ConfigError("--threads " + std::to_string(o.threads) + ": more than " + std::to_string(kMaxThreadsPerCore) +
                       " per core on this machine (" + std::to_string(cores) + " cores); runs are CPU-bound, "
                       "so more threads only add memory");
+  }
+}
+
+// Two scenario files whose controllers share a name (sappc on two plants) are labelled by their
+// file names instead: sweep.csv and the heat maps must tell them apart.
+void LabelApart(std::vector<ControllerChoice>* controllers) {
+  for (auto& c : *controllers) {
+    const auto same = std::count_if(controllers->begin(), controllers->end(),
+                                    [&](const ControllerChoice& o) { return o.label == c.label; });
+    if (same > 1 && c.sets.empty()) c.label = fs::path(c.scenario).stem().string();
+  }
+  for (size_t a = 0; a < controllers->size(); ++a) {
+    for (size_t b = a + 1; b < controllers->size(); ++b) {
+      if ((*controllers)[a].label == (*controllers)[b].label) {
+        throw ConfigError("--controllers: two controllers would both be labelled '" + (*controllers)[a].label + "' (" +
+                          (*controllers)[a].scenario + ", " + (*controllers)[b].scenario + ")");
+      }
+    }
   }
 }
 
@@ -116,6 +136,7 @@ void CheckFirstPoints(SweepPlan* plan, ModelCache* cache) {
     const size_t body = first.resolved_yaml.find('\n');  // after the comment naming the file
     plan->resolved_first_points.push_back(first.resolved_yaml.substr(body + 1));
   }
+  LabelApart(&plan->controllers);
 }
 
 // The rows an earlier call left in sweep.csv (--resume), after checking they are this sweep's.
@@ -166,11 +187,11 @@ PreviousRows ResumeRows(const SweepPlan& plan, const fs::path& out) {
   if (CutBackToLastCompleteRow(csv_path)) {
     std::cerr << "ppcbed sweep --resume: dropped a truncated last row of " << csv_path.string() << "\n";
   }
-  const CsvTable previous = ReadCsv(csv_path.string());
-  if (CsvLine(previous.header) != SweepHeader(plan.grid)) {
-    throw InputError("--resume: '" + csv_path.string() + "' was written by a different sweep (columns differ)");
+  if (!fs::exists(out / "sweep.json")) {
+    throw InputError("--resume: '" + csv_path.string() + "' has no sweep.json beside it, so the settings its rows were "
+                     "made with are unknown; pass --force to start over");
   }
-  if (fs::exists(out / "sweep.json")) {
+  {
     const Json manifest = ReadJsonFile((out / "sweep.json").string());
     if (manifest["grid"] != plan.GridJson() || manifest["shard"] != plan.options.shard) {
       throw InputError("--resume: '" + plan.options.out_dir + "' holds a different grid, controllers or shard");
@@ -186,6 +207,12 @@ PreviousRows ResumeRows(const SweepPlan& plan, const fs::path& out) {
     }
   }
   PreviousRows rows;
+  std::error_code error;
+  if (fs::file_size(csv_path, error) == 0 && !error) return rows;  // killed before its header was written
+  const CsvTable previous = ReadCsv(csv_path.string());
+  if (CsvLine(previous.header) != SweepHeader(plan.grid)) {
+    throw InputError("--resume: '" + csv_path.string() + "' was written by a different sweep (columns differ)");
+  }
   long last = -1;
   for (size_t r = 0; r < previous.rows.size(); ++r) {
     const long index = SweepRowIndex(previous, r);
@@ -202,7 +229,12 @@ PreviousRows ClaimSweepFolder(const SweepPlan& plan, const fs::path& out) {
     HoldFolderLock(o.out_dir);
     return ResumeRows(plan, out);
   }
-  ClaimOutputFolder(o.out_dir, {"sweep.csv"}, o.force, "a sweep", "pass --resume to continue it or --force to replace it");
+  if (o.force) {  // everything the replaced sweep wrote goes, not only its rows
+    ClaimOutputFolder(o.out_dir, {}, false, "a sweep");
+    RemoveSweepFiles(o.out_dir);
+  }
+  ClaimOutputFolder(o.out_dir, {"sweep.csv", "sweep.json"}, false, "a sweep",
+                    "pass --resume to continue it or --force to replace it");
   return {};
 }
 
@@ -294,10 +326,12 @@ struct SweepOutcome {
   double wall = 0;
 };
 
-void WriteManifest(const SweepPlan& plan, const SweepOutcome& r, const fs::path& out) {
+// Written once before the first row (status "running": a sweep killed by SIGKILL still says
+// which settings its rows were made with, for --resume) and again at the end.
+void WriteManifest(const SweepPlan& plan, const SweepOutcome& r, const fs::path& out, const char* status) {
   const SweepOptions& o = plan.options;
   Json manifest;
-  manifest["status"] = r.complete ? "complete" : "interrupted";
+  manifest["status"] = status;
   manifest["scenario"] = o.scenario;
   manifest["sets"] = o.sets;
   manifest["grid"] = plan.GridJson();
@@ -342,10 +376,14 @@ int RunSweep(const SweepOptions& options) {
   const std::string csv_path = (out / "sweep.csv").string();
   SweepOutcome outcome;
   outcome.previous_rows = static_cast<long>(previous.done.size());
+  WriteManifest(plan, outcome, out, "running");
   bool in_order = previous.in_order && !(appending && !todo.empty() && todo.front() < *previous.done.rbegin());
   try {
     OutputFile file(csv_path, appending ? OutputFile::Mode::kAppend : OutputFile::Mode::kTruncate);
-    if (!appending) file.Write(SweepHeader(plan.grid) + "\n");
+    if (!appending) {
+      file.Write(SweepHeader(plan.grid) + "\n");
+      file.Flush();  // a sweep killed before its first row still has the header --resume reads
+    }
     OrderedRowWriter writer(&file);
     outcome.pool = RunPool(plan, todo, &cache, &writer);
     writer.FlushOutOfOrder();
@@ -361,10 +399,36 @@ int RunSweep(const SweepOptions& options) {
   if (outcome.complete && !in_order) WriteSortedSweepCsv(csv_path, ReadCsv(csv_path));
   if (outcome.complete && plan.shard.count == 1) outcome.maps = WriteSweepHeatMaps(options.out_dir, plan.GridJson());
   outcome.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  WriteManifest(plan, outcome, out);
+  WriteManifest(plan, outcome, out, outcome.complete ? "complete" : "interrupted");
   PrintReport(outcome, out);
   if (outcome.complete && plan.shard.count == 1) std::cout << "  " << WriteSweepReport(options.out_dir) << "\n";
   return outcome.complete ? 0 : 130;
+}
+
+void CheckSweep(const SweepOptions& options) {
+  SweepPlan plan(options, ParseAxes(options.grids));
+  RequireBoundedSweep(options, plan);
+  ModelCache cache;
+  CheckFirstPoints(&plan, &cache);
+}
+
+SweepIdentity IdentityOf(const SweepOptions& options) {
+  const SweepPlan plan(options, ParseAxes(options.grids));
+  return {options.scenario, options.sets, plan.GridJson().dump()};
+}
+
+void RemoveSweepFiles(const std::string& out_dir) {
+  const fs::path out = fs::path(out_dir).lexically_normal();
+  std::vector<fs::path> doomed = {out / "sweep.csv", out / "sweep.json", out / "report.html"};
+  try {
+    const Json manifest = ReadJsonFile((out / "sweep.json").string());
+    for (const auto& map : manifest.value("heat_maps", Json::array())) {
+      const fs::path path = fs::path(map.get<std::string>()).lexically_normal();
+      if (path.parent_path() == out || path.parent_path().empty()) doomed.push_back(out / path.filename());
+    }
+  } catch (const std::exception&) {  // no manifest, or not one of ours: nothing more is known to be ours
+  }
+  for (const fs::path& file : doomed) RemoveOwnFile(file);
 }
 
 Subcommand AddSweepCommand(CLI::App& app) {
@@ -375,7 +439,7 @@ Subcommand AddSweepCommand(CLI::App& app) {
   sweep->add_option("--set", o->sets, "override a key in every run (repeatable)");
   sweep->add_option("--controllers", o->controllers, "controllers to compare, names or scenario files (comma-separated)")
       ->delimiter(',');
-  sweep->add_option("--threads", o->threads, "worker threads (default: the core count)");
+  sweep->add_option("--threads", o->threads, "worker threads (default: the core count)")->check(CLI::NonNegativeNumber);
   sweep->add_option("--shard", o->shard, "run slice i/N of the grid (for Slurm arrays, GNU parallel)");
   sweep->add_flag("--resume", o->resume, "skip the grid points already in <out>/sweep.csv");
   sweep->add_flag("--force", o->force, "replace a sweep already in the output folder");

@@ -32,4 +32,21 @@ struct SweepOptions {
 // written.
 int RunSweep(const SweepOptions& options);
 
+// What RunSweep checks before its first row: the grid, its size and threads, and the first point
+// of every controller prepared. Throws as RunSweep does.
+void CheckSweep(const SweepOptions& options);
+
+// What a sweep of `options` writes into its sweep.json to say which sweep it is: its scenario,
+// --set list and grid (controllers and axes). A merge compares shards against it.
+struct SweepIdentity {
+  std::string scenario;
+  std::vector<std::string> sets;
+  std::string grid_json;  // the grid as sweep.json holds it, dumped
+};
+SweepIdentity IdentityOf(const SweepOptions& options);
+
+// The files a sweep in `out_dir` wrote (sweep.csv, sweep.json, its heat maps and report.html),
+// removed for --force: what a replaced sweep leaves is never mixed with the new one.
+void RemoveSweepFiles(const std::string& out_dir);
+
 }  // namespace ppcbed

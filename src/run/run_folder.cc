@@ -22,16 +22,34 @@ const std::vector<std::string> kRunFiles = {"trace.csv",         "summary.json",
 
 void ClaimOutputFolder(const std::string& dir, const std::vector<std::string>& marks, bool force,
                        const std::string& what, const std::string& hint) {
+  if (dir.empty()) throw InputError("--out: the output folder's name is empty");
   std::error_code error;
+  const fs::file_status status = fs::status(dir, error);
+  if (fs::exists(status) && !fs::is_directory(status)) {
+    throw InputError("output folder '" + dir + "' is not a folder; choose another --out");
+  }
   fs::create_directories(dir, error);
   if (error) throw IoError("cannot create output folder '" + dir + "': " + error.message());
   HoldFolderLock(dir);  // before looking at its files: no other process may be writing them
   for (const auto& name : marks) {
     const fs::path file = fs::path(dir) / name;
-    if (!fs::exists(file)) continue;
+    std::error_code missing;
+    if (!fs::exists(fs::symlink_status(file, missing))) continue;
     if (!force) throw InputError("output folder '" + dir + "' already holds " + what + " (" + name + "); " + hint);
-    fs::remove(file);
+    RemoveOwnFile(file);
   }
+}
+
+bool RemoveOwnFile(const fs::path& file) {
+  std::error_code error;
+  const fs::file_status status = fs::symlink_status(file, error);
+  if (!fs::exists(status)) return false;
+  if (fs::is_directory(status)) {
+    throw InputError("'" + file.string() + "' is a folder where ppcbed writes a file; remove or rename it yourself");
+  }
+  fs::remove(file, error);
+  if (error) throw IoError("cannot remove '" + file.string() + "': " + error.message());
+  return true;
 }
 
 void PrepareOutputFolder(const std::string& out_dir, bool force) { ClaimOutputFolder(out_dir, kRunFiles, force, "a run"); }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <atomic>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,10 @@ struct RunReport {
 void ClaimOutputFolder(const std::string& dir, const std::vector<std::string>& marks, bool force,
                        const std::string& what,
                        const std::string& hint = "choose another --out or pass --force to replace it");
+
+// Removes `file` when it is a file or a link (what ppcbed writes); a folder in its place is
+// refused (InputError naming it), never removed. False when there was nothing.
+bool RemoveOwnFile(const std::filesystem::path& file);
 
 // The guard for a run's own files (trace, summary, resolved scenario, video, plot).
 void PrepareOutputFolder(const std::string& out_dir, bool force);

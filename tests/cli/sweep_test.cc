@@ -144,8 +144,9 @@ TEST(SweepTest, MergeRefusesMissingAndDuplicatedShards) {
 TEST(SweepTest, ResumeSkipsFinishedRowsAndEndsIdentical) {
   const fs::path full = Out("full"), partial = Out("partial");
   ASSERT_EQ(RunSweep(E2Sweep(full)), 0);
-  // An interrupted sweep: the header and the first 7 rows survived.
+  // An interrupted sweep: its manifest, the header and the first 7 rows survived.
   fs::create_directories(partial);
+  fs::copy_file(full / "sweep.json", partial / "sweep.json");
   std::istringstream lines(Slurp(full / "sweep.csv"));
   std::ofstream cut(partial / "sweep.csv");
   std::string line;
@@ -215,7 +216,8 @@ TEST(SweepTest, FullDiskLeavesOnlyCompleteRows) {
   ASSERT_GT(csv.size(), 1000u);
   EXPECT_EQ(csv.back(), '\n');
   EXPECT_NO_THROW(ReadCsv((out / "sweep.csv").string()));
-  EXPECT_FALSE(fs::exists(out / "sweep.json")) << "nothing claims the sweep finished";
+  std::ifstream manifest(out / "sweep.json");  // the one written before the first row
+  EXPECT_EQ(nlohmann::json::parse(manifest)["status"], "running") << "nothing claims the sweep finished";
 }
 
 TEST(SweepTest, InvalidGridPointIsARowWithItsMessage) {
