@@ -11,7 +11,7 @@ namespace ppcbed {
 
 ActuatorChannel::ActuatorChannel(const ActuatorSpec& spec, double input_limit, double control_period)
     : spec_(spec), input_limit_(input_limit), max_step_(spec.rate_limit * control_period),
-      in_flight_(static_cast<size_t>(std::max(spec.delay, 0)), 0.0) {
+      delay_(static_cast<size_t>(std::max(spec.delay, 0))) {
   if (spec.delay < 0) {
     throw ParameterError("actuator.delay", "must be a whole number of control periods >= 0 (got " +
                                 std::to_string(spec.delay) + ")");
@@ -29,10 +29,19 @@ ActuatorChannel::ActuatorChannel(const ActuatorSpec& spec, double input_limit, d
   }
 }
 
+// The commands of the last `delay` periods are in flight; before the first has arrived the
+// actuator delivers 0. The line holds only what was sent, so a delay longer than the run costs
+// the run's length, not the delay's.
 double ActuatorChannel::Apply(double t, double v) {
-  in_flight_.push_back(v);
-  const double delayed = in_flight_.front();
-  in_flight_.pop_front();
+  double delayed = v;
+  if (delay_ > 0) {
+    in_flight_.push_back(v);
+    delayed = 0.0;
+    if (in_flight_.size() > delay_) {
+      delayed = in_flight_.front();
+      in_flight_.pop_front();
+    }
+  }
   const double saturated = std::isfinite(input_limit_) ? std::clamp(delayed, -input_limit_, input_limit_) : delayed;
   // Without a limit the input is Sat(v) exactly (r + (s − r) need not round back to s).
   rate_limited_ = std::isfinite(max_step_) ? rate_limited_ + std::clamp(saturated - rate_limited_, -max_step_, max_step_)

@@ -36,6 +36,7 @@ class ActuatorChannel {
   ActuatorSpec spec_;
   double input_limit_;
   double max_step_;  // R·T
+  size_t delay_;
   std::deque<double> in_flight_;
   double rate_limited_ = 0.0;  // r_{k−1}
 };

@@ -64,6 +64,15 @@ MujocoPlant::MujocoPlant(const mjModel* model, const std::string& model_label,
 
 namespace {
 
+// Whether `body` or a body above it has a degree of freedom: only then can its mass or inertia
+// reach the dynamics.
+bool MovesWithAJoint(const mjModel* model, int body) {
+  for (int b = body; b > 0; b = model->body_parentid[b]) {
+    if (model->body_dofnum[b] > 0) return true;
+  }
+  return false;
+}
+
 int BoundJoint(const mjModel* model, const std::string& model_label, const std::string& name) {
   const int joint = mj_name2id(model, mjOBJ_JOINT, name.c_str());
   if (joint < 0) throw std::invalid_argument("model " + model_label + " has no joint named '" + name + "'");
@@ -184,6 +193,11 @@ void MujocoPlant::BindParameterChange(const ParameterChange& change) {
     if (change.field != target.field) continue;
     const int id = mj_name2id(m, target.type, change.name.c_str());
     if (id < 0) throw ParameterError("parameter_change.name", "the model has no " + std::string(target.kind) + " named '" + change.name + "'");
+    if (target.type == mjOBJ_BODY && !MovesWithAJoint(m, id)) {
+      throw ParameterError("parameter_change.name", "body '" + change.name + "' has no joint between it and the "
+                           "world (the world body, a mocap or a welded body): changing its " + change.field +
+                           " would change nothing");
+    }
     for (int k = 0; k < target.count; ++k) changed_.emplace_back(&target.values[id * target.stride + k], 0.0);
   }
   if (change.field == "dof_damping") {
@@ -251,6 +265,9 @@ void MujocoPlant::Advance(double t0, double v) {
   d->ctrl[actuator_] = v;
   MujocoWarningRecorder recorder;
   for (int j = 0; j < steps_per_control_ && !fault_; ++j) {
+    // A stop is looked at every 2^16 steps (about 0.1 s of stepping): the period ends early and
+    // the loop sees the stop at its next update.
+    if ((j & 0xFFFF) == 0xFFFF && StopRequested()) break;
     // Physics time from the step index, not from MuJoCo's accumulated d->time.
     const double t = t0 + j * model_->opt.timestep;
     d->qfrc_applied[dof_] = disturbance_.Value(t);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <atomic>
 #include <optional>
 #include <string>
 #include <vector>
@@ -42,6 +43,16 @@ class Plant {
   // Warnings the engine raised so far, in order.
   virtual const std::vector<std::string>& warnings() const = 0;
   virtual PlantUnits units() const { return {}; }
+
+  // A stop request (SIGINT/SIGTERM) the plant honours inside a long Advance: one control period
+  // may hold up to 10^9 physics steps. Null: none.
+  void WatchStop(const std::atomic<bool>* stop) { stop_ = stop; }
+
+ protected:
+  bool StopRequested() const { return stop_ != nullptr && stop_->load(std::memory_order_relaxed); }
+
+ private:
+  const std::atomic<bool>* stop_ = nullptr;
 };
 
 }  // namespace ppcbed

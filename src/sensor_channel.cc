@@ -51,12 +51,17 @@ SensorChannel::SensorChannel(const SensorSpec& spec, int order)
   }
 }
 
+double Quantize(double x, double q) {
+  const double steps = x / q;
+  return std::abs(steps) < 0x1p52 ? q * std::round(steps) : x;
+}
+
 Eigen::VectorXd SensorChannel::Sample(const Eigen::VectorXd& x) {
   if (exact_) return x;
   Eigen::VectorXd m(x.size());
   for (Eigen::Index i = 0; i < x.size(); ++i) {
     const double noisy = x[i] + sigma_[i] * noise_.Next();
-    m[i] = quantum_[i] > 0 ? quantum_[i] * std::round(noisy / quantum_[i]) : noisy;
+    m[i] = quantum_[i] > 0 ? Quantize(noisy, quantum_[i]) : noisy;
   }
   return m;
 }

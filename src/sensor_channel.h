@@ -28,6 +28,10 @@ struct SensorSpec {
   bool Active() const;
 };
 
+// x read by an encoder of resolution q > 0: q·round(x/q), or x itself where q is finer than
+// x's own resolution (|x/q| ≥ 2^52; x/q overflowing for a subnormal q).
+double Quantize(double x, double q);
+
 class SensorChannel {
  public:
   // Throws ParameterError (config_error.h) for a negative σ, q or delay, or for a state beyond `order`.

@@ -63,6 +63,7 @@ RunMetrics Simulate(Plant& plant, const Controller& controller, const Simulation
   std::optional<ActuatorChannel> actuator;
   if (options.actuator.Active()) actuator.emplace(options.actuator, plant.input_limit(), T);
   plant.Reset(options.x0);
+  plant.WatchStop(options.stop);
 
   // The controller sees the measurement (context.x); the recorder and the metrics the true
   // state x at t_k, kept apart only when sensors can make the two differ (one copy per update).
