@@ -26,6 +26,7 @@ class ExpressionParser {
     out_.root_ = Sum();
     Skip();
     if (at_ < text_.size()) Fail("unexpected '" + std::string(1, text_[at_]) + "'");
+    RejectNonFiniteConstants();
     return out_;
   }
 
@@ -113,13 +114,34 @@ class ExpressionParser {
     if (std::isalpha(static_cast<unsigned char>(c))) return Name();
     Fail("expected a number, x1 … x9, a function or '(', found '" + std::string(1, c) + "'");
   }
+  // digits [. digits] [(e|E) [+|-] digits], as documented: no hex, no inf or nan words.
+  size_t NumberLength() const {
+    const auto digits = [&](size_t k) {
+      while (k < text_.size() && std::isdigit(static_cast<unsigned char>(text_[k]))) ++k;
+      return k;
+    };
+    size_t k = digits(at_);
+    if (k < text_.size() && text_[k] == '.') k = digits(k + 1);
+    if (k < text_.size() && (text_[k] == 'e' || text_[k] == 'E')) {
+      size_t e = k + 1;
+      if (e < text_.size() && (text_[e] == '+' || text_[e] == '-')) ++e;
+      if (digits(e) > e) k = digits(e);
+    }
+    return k - at_;
+  }
   int Number() {
-    const char* begin = text_.c_str() + at_;
+    const std::string literal = text_.substr(at_, NumberLength());
+    if (literal == "." ) Fail("malformed number");
+    if (at_ + literal.size() < text_.size() && std::isalnum(static_cast<unsigned char>(text_[at_ + literal.size()]))) {
+      at_ += literal.size();
+      Fail("malformed number: numbers are digits with an optional '.' and exponent (no hex), then an operator");
+    }
+    const char* begin = literal.c_str();
     char* end = nullptr;
     const double value = std::strtod(begin, &end);
-    if (end == begin) Fail("malformed number");
+    if (end != begin + literal.size()) Fail("malformed number");
     if (!std::isfinite(value)) Fail("number out of range");
-    at_ += static_cast<size_t>(end - begin);
+    at_ += literal.size();
     return Add(Op::kConstant, -1, -1, value);
   }
   int Name() {
@@ -144,6 +166,24 @@ class ExpressionParser {
     const int argument = Sum();
     if (!Accept(")")) Fail("expected ')' closing " + name + "(");
     return Add(f->second, argument);
+  }
+
+  // A part that reads no state is the same number at every state: inf or NaN there (exp(1000),
+  // log(0), 0/0) would only surface as a non-finite command at t = 0.
+  void RejectNonFiniteConstants() const {
+    const auto& nodes = out_.nodes_;
+    std::vector<char> constant(nodes.size());
+    for (size_t i = 0; i < nodes.size(); ++i) {  // operands come before the nodes that use them
+      const Expression::Node& n = nodes[i];
+      constant[i] = n.op != Op::kState && (n.a < 0 || constant[static_cast<size_t>(n.a)]) &&
+                    (n.b < 0 || constant[static_cast<size_t>(n.b)]);
+      if (!constant[i]) continue;
+      const double value = out_.EvaluateNode<double>(static_cast<int>(i), nullptr);
+      if (!std::isfinite(value)) {
+        throw ExpressionError(1, "a part of it that reads no state is " + FormatDouble(value) +
+                                     " (a constant such as exp(1000), log(0), sqrt(-1) or 0/0)");
+      }
+    }
   }
 
   static constexpr int kMaxDepth = 100;

@@ -20,10 +20,14 @@ std::mutex& LoadMutex() {
 
 ModelPtr LoadModelFromFile(const std::string& path) {
   InstallMujocoHandlers();
-  if (!std::filesystem::exists(path)) {
-    throw MujocoError("model file '" + path + "' does not exist");
+  std::error_code error_code;  // a link loop, say: said, not thrown as an internal error
+  const std::filesystem::file_status status = std::filesystem::status(path, error_code);
+  if (error_code && error_code != std::errc::no_such_file_or_directory) {
+    throw MujocoError("model file '" + path + "': " + error_code.message());
   }
-  if (!std::filesystem::is_regular_file(path) || !std::ifstream(path).good()) {
+  if (!std::filesystem::exists(status)) throw MujocoError("model file '" + path + "' does not exist");
+  if (std::filesystem::is_directory(status)) throw MujocoError("model file '" + path + "' is a folder, not a file");
+  if (!std::filesystem::is_regular_file(status) || !std::ifstream(path).good()) {
     throw MujocoError("model file '" + path + "' is not a readable file (check its permissions)");
   }
   char error[1000] = "";

@@ -28,4 +28,9 @@ std::string FormatSignificant(double x, int digits, const std::string& missing) 
   return buffer;
 }
 
+std::string FormatCount(double x) {
+  if (!(std::abs(x) < 1e15) || x != std::floor(x)) return FormatDouble(x);
+  return std::to_string(static_cast<long long>(x));
+}
+
 }  // namespace ppcbed

@@ -16,4 +16,8 @@ std::string FormatFixed(double x, int digits, const std::string& missing = "–"
 // "%.*g" with `digits` significant digits; `missing` for a non-finite x.
 std::string FormatSignificant(double x, int digits, const std::string& missing = "–");
 
+// A count in plain digits ("1000001", never "1e+06", which hides how far it is over a limit);
+// FormatDouble beyond 1e15 or for a fraction.
+std::string FormatCount(double x);
+
 }  // namespace ppcbed

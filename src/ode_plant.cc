@@ -20,7 +20,8 @@ void OdePlantSpec::Validate() const {
     if (!problem.empty()) throw std::invalid_argument("phi" + std::to_string(k + 1) + ": " + problem);
   }
   if (!(input_gain > 0) || !std::isfinite(input_gain)) {
-    throw std::invalid_argument("input_gain must be a positive number (got " + FormatDouble(input_gain) + ")");
+    throw std::invalid_argument(std::string("input_gain must be a ") + (std::isinf(input_gain) ? "finite " : "") +
+                                "positive number (got " + FormatDouble(input_gain) + ")");
   }
   if (!(input_limit > 0)) throw std::invalid_argument("input_limit must be > 0 (got " + FormatDouble(input_limit) + ")");
   if (!(control_period > 0)) throw std::invalid_argument("control_period must be > 0");

@@ -1,7 +1,9 @@
 #include "yaml_section.h"
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
+#include <climits>
 #include <cmath>
 #include <map>
 
@@ -13,25 +15,39 @@ std::string YamlOrigin::Where(const std::string& path, const YAML::Mark& mark) c
     const auto it = overridden.find(path.substr(0, end));
     if (it != overridden.end()) return it->second + " " + it->first;
   }
-  if (mark.line < 0) return file;
+  if (mark.line < 0) {
+    // Not in the file: a --set made it or the section around it (--set sensors.bias.x1=5 for
+    // sensors.bias, --set spec.delta=3 for spec.type).
+    for (std::string p = path; !p.empty(); p = p.substr(0, std::min(p.size(), p.rfind('.')))) {
+      for (const auto& [key, flag] : overridden) {
+        if (key.size() > p.size() && key.compare(0, p.size(), p) == 0 && key[p.size()] == '.') return flag + " " + key;
+      }
+      if (p.find('.') == std::string::npos) break;
+    }
+    return file;
+  }
   return file + ":" + std::to_string(mark.line + 1);
 }
 
 namespace {
 
-int EditDistance(const std::string& a, const std::string& b) {
-  std::vector<int> row(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) row[j] = static_cast<int>(j);
+// Optimal string alignment distance, case folded: a swapped pair of letters ("fsat") or a
+// capital ("rk4" for RK4) is one typo or none, not two or three.
+int EditDistance(const std::string& a_text, const std::string& b_text) {
+  std::string a = a_text, b = b_text;
+  for (std::string* s : {&a, &b}) {
+    std::transform(s->begin(), s->end(), s->begin(), [](unsigned char c) { return std::tolower(c); });
+  }
+  std::vector<std::vector<int>> d(a.size() + 1, std::vector<int>(b.size() + 1));
+  for (size_t i = 0; i <= a.size(); ++i) d[i][0] = static_cast<int>(i);
+  for (size_t j = 0; j <= b.size(); ++j) d[0][j] = static_cast<int>(j);
   for (size_t i = 1; i <= a.size(); ++i) {
-    int diagonal = row[0];
-    row[0] = static_cast<int>(i);
     for (size_t j = 1; j <= b.size(); ++j) {
-      const int above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = above;
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
     }
   }
-  return row[b.size()];
+  return d[a.size()][b.size()];
 }
 
 std::string TypeName(const YAML::Node& node) {
@@ -57,6 +73,11 @@ bool ParseDouble(const YAML::Node& node, double* out) {
 
 }  // namespace
 
+std::string Abbreviated(const std::string& text, size_t at_most) {
+  if (text.size() <= at_most) return text;
+  return text.substr(0, at_most) + "… (" + std::to_string(text.size()) + " characters)";
+}
+
 std::string NearestWord(const std::string& word, const std::vector<std::string>& candidates) {
   std::string best;
   int best_distance = 1 << 30;
@@ -67,7 +88,8 @@ std::string NearestWord(const std::string& word, const std::vector<std::string>&
       best = c;
     }
   }
-  const int allowed = std::max<int>(2, static_cast<int>(word.size()) / 3);
+  // Short words are near nearly everything: "name" is two letters from "ramp".
+  const int allowed = word.size() <= 4 ? 1 : std::max<int>(2, static_cast<int>(word.size()) / 3);
   return best_distance <= allowed ? best : "";
 }
 
@@ -113,6 +135,17 @@ std::optional<YAML::Node> YamlSection::Get(const std::string& key) {
   return value;
 }
 
+// A value, absent or given; a key written with no value (`key:`, `key: null`, --set key=null)
+// would silently take its default, so it is refused.
+std::optional<YAML::Node> YamlSection::GetValue(const std::string& key) {
+  const YAML::Node& map = node_;
+  if (node_.IsMap() && map[key].IsDefined() && map[key].IsNull()) {
+    known_.insert(key);
+    Fail(key, "has no value (null): give one, or remove the key for its default");
+  }
+  return Get(key);
+}
+
 std::string YamlSection::Where(const std::string& key) const {
   // Locate the key itself (dotted keys descend), so a missing or bad value still points at
   // its line; fall back to the innermost mapping that exists.
@@ -144,7 +177,7 @@ void YamlSection::Fail(const std::string& key, const std::string& problem) const
 void YamlSection::Rethrow(const ParameterError& error) const { Fail(error.key(), error.problem()); }
 
 double YamlSection::Double(const std::string& key, std::optional<double> fallback) {
-  std::optional<YAML::Node> found = Get(key);
+  std::optional<YAML::Node> found = GetValue(key);
   const YAML::Node value = found.value_or(YAML::Node());
   double x = 0.0;
   if (!found) {
@@ -158,7 +191,7 @@ double YamlSection::Double(const std::string& key, std::optional<double> fallbac
 }
 
 int YamlSection::Int(const std::string& key, std::optional<int> fallback) {
-  std::optional<YAML::Node> found = Get(key);
+  std::optional<YAML::Node> found = GetValue(key);
   const YAML::Node value = found.value_or(YAML::Node());
   int x = 0;
   if (!found) {
@@ -167,16 +200,19 @@ int YamlSection::Int(const std::string& key, std::optional<int> fallback) {
   } else {
     const std::string& text = value.IsScalar() ? value.Scalar() : std::string();
     auto result = std::from_chars(text.data(), text.data() + text.size(), x);
-    if (text.empty() || result.ec != std::errc() || result.ptr != text.data() + text.size()) {
-      Fail(key, "expected an integer, got " + TypeName(value));
+    const bool whole = result.ptr == text.data() + text.size();
+    if (!text.empty() && whole && result.ec == std::errc::result_out_of_range) {
+      Fail(key, "must be a whole number from " + std::to_string(INT_MIN) + " to " + std::to_string(INT_MAX) +
+                    " (got " + text + ")");
     }
+    if (text.empty() || result.ec != std::errc() || !whole) Fail(key, "expected an integer, got " + TypeName(value));
   }
   resolved_[key] = x;
   return x;
 }
 
 bool YamlSection::Bool(const std::string& key, std::optional<bool> fallback) {
-  std::optional<YAML::Node> found = Get(key);
+  std::optional<YAML::Node> found = GetValue(key);
   const YAML::Node value = found.value_or(YAML::Node());
   bool x = false;
   if (!found) {
@@ -198,11 +234,15 @@ bool YamlSection::Bool(const std::string& key, std::optional<bool> fallback) {
 
 std::string YamlSection::String(const std::string& key, std::optional<std::string> fallback,
                                 const std::vector<std::string>& choices) {
-  std::optional<YAML::Node> found = Get(key);
+  std::optional<YAML::Node> found = GetValue(key);
   const YAML::Node value = found.value_or(YAML::Node());
   std::string x;
+  std::string list;
+  for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
   if (!found) {
-    if (!fallback) Fail(key, "required value is missing");
+    // A default that is no choice (spec.type's "none") means the key must be given.
+    const bool required = !fallback || (!choices.empty() && std::find(choices.begin(), choices.end(), *fallback) == choices.end());
+    if (required) Fail(key, choices.empty() ? "required value is missing" : "required value is missing (one of " + list + ")");
     x = *fallback;
   } else if (!value.IsScalar()) {
     Fail(key, "expected a word, got " + TypeName(value));
@@ -210,8 +250,6 @@ std::string YamlSection::String(const std::string& key, std::optional<std::strin
     x = value.Scalar();
   }
   if (!choices.empty() && std::find(choices.begin(), choices.end(), x) == choices.end()) {
-    std::string list;
-    for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
     const std::string near = NearestWord(x, choices);
     Fail(key, "'" + x + "' is not one of " + list + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
   }
@@ -220,7 +258,7 @@ std::string YamlSection::String(const std::string& key, std::optional<std::strin
 }
 
 std::vector<double> YamlSection::Vector(const std::string& key, std::optional<std::vector<double>> fallback) {
-  std::optional<YAML::Node> found = Get(key);
+  std::optional<YAML::Node> found = GetValue(key);
   const YAML::Node value = found.value_or(YAML::Node());
   std::vector<double> x;
   if (!found) {
@@ -234,7 +272,7 @@ std::vector<double> YamlSection::Vector(const std::string& key, std::optional<st
     for (size_t i = 0; i < value.size(); ++i) {
       double s = 0;
       if (!ParseDouble(value[i], &s)) {
-        Fail(key, "entry " + std::to_string(i) + " is not a number (" + TypeName(value[i]) + ")");
+        Fail(key, "entry " + std::to_string(i + 1) + " is not a number (" + TypeName(value[i]) + ")");
       }
       x.push_back(s);
     }
@@ -249,7 +287,7 @@ std::vector<double> YamlSection::Vector(const std::string& key, std::optional<st
 }
 
 std::vector<std::string> YamlSection::Strings(const std::string& key, std::optional<std::vector<std::string>> fallback) {
-  std::optional<YAML::Node> found = Get(key);
+  std::optional<YAML::Node> found = GetValue(key);
   std::vector<std::string> x;
   if (!found) {
     if (!fallback) Fail(key, "required list is missing");
@@ -296,7 +334,7 @@ YAML::Node RowsNode(const std::vector<std::vector<double>>& x) {
 
 std::vector<std::vector<double>> YamlSection::Rows(const std::string& key,
                                                    std::optional<std::vector<std::vector<double>>> fallback) {
-  std::optional<YAML::Node> found = Get(key);
+  std::optional<YAML::Node> found = GetValue(key);
   const YAML::Node value = found.value_or(YAML::Node());
   std::vector<std::vector<double>> x;
   if (!found) {
@@ -305,12 +343,13 @@ std::vector<std::vector<double>> YamlSection::Rows(const std::string& key,
   } else if (value.IsSequence()) {
     for (size_t i = 0; i < value.size(); ++i) {
       const YAML::Node row = value[i];
-      if (!row.IsSequence()) Fail(key, "row " + std::to_string(i) + " is not a list of numbers");
+      if (!row.IsSequence()) Fail(key, "row " + std::to_string(i + 1) + " is not a list of numbers");
       std::vector<double> r;
       double e = 0;
       for (size_t j = 0; j < row.size(); ++j) {
         if (!ParseDouble(row[j], &e)) {
-          Fail(key, "entry (" + std::to_string(i) + "," + std::to_string(j) + ") is not a number");
+          Fail(key, "row " + std::to_string(i + 1) + ", entry " + std::to_string(j + 1) + " is not a number (" +
+                        TypeName(row[j]) + ")");
         }
         r.push_back(e);
       }
@@ -325,10 +364,11 @@ std::vector<std::vector<double>> YamlSection::Rows(const std::string& key,
 }
 
 ppcbed::Regressor YamlSection::Regressor(const std::string& key) {
-  std::optional<YAML::Node> found = Get(key);
+  std::optional<YAML::Node> found = GetValue(key);
   if (!found) Fail(key, "required regressor is missing");
   const YAML::Node value = *found;
-  if (!value.IsSequence() || value.size() == 0) {
+  if (value.IsSequence() && value.size() == 0) Fail(key, "is empty: give one entry per parameter, e.g. [\"sin(x1)\", \"x2\"]");
+  if (!value.IsSequence()) {
     Fail(key, "expected a list with one entry per parameter, e.g. [\"sin(x1)\", \"x2\"] or rows [[1, 0], [0, 1]], got " +
                   TypeName(value));
   }
@@ -349,7 +389,7 @@ ppcbed::Regressor YamlSection::Regressor(const std::string& key) {
     try {
       entries.push_back(Expression::Parse(entry.Scalar()));
     } catch (const ExpressionError& error) {
-      Fail(key, "entry " + std::to_string(j + 1) + " \"" + entry.Scalar() + "\": " + error.what());
+      Fail(key, "entry " + std::to_string(j + 1) + " \"" + Abbreviated(entry.Scalar()) + "\": " + error.what());
     }
   }
   resolved_[key] = YAML::Clone(value);

@@ -32,6 +32,9 @@ class YamlSection {
   YamlSection(YAML::Node node, std::shared_ptr<const YamlOrigin> origin, std::string path);
 
   bool Has(const std::string& key) const;
+  // Counts `key` as one this section may hold (unknown-key messages list it and suggest it)
+  // though it was not read: an optional key left out.
+  void Allow(const std::string& key) { known_.insert(key); }
   double Double(const std::string& key, std::optional<double> fallback = std::nullopt);
   int Int(const std::string& key, std::optional<int> fallback = std::nullopt);
   bool Bool(const std::string& key, std::optional<bool> fallback = std::nullopt);
@@ -72,11 +75,14 @@ class YamlSection {
   const std::set<std::string>& read_keys() const { return known_; }
   const YamlOrigin& origin() const { return *origin_; }
   std::string FullKey(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  // "<file>:<line>" of `key` (or of the innermost mapping holding it), or the --set that gave it.
+  std::string Where(const std::string& key) const;
 
  private:
   void RejectDuplicateKeys() const;
   std::optional<YAML::Node> Get(const std::string& key);
-  std::string Where(const std::string& key) const;
+  // Get, refusing a key given with no value (null) rather than reading it as absent.
+  std::optional<YAML::Node> GetValue(const std::string& key);
 
   YAML::Node node_;
   std::shared_ptr<const YamlOrigin> origin_;
@@ -87,5 +93,8 @@ class YamlSection {
 
 // Closest of `candidates` to `word` by edit distance, or "" if none is close.
 std::string NearestWord(const std::string& word, const std::vector<std::string>& candidates);
+
+// `text` cut to its first `at_most` characters, with its length, for quoting in a message.
+std::string Abbreviated(const std::string& text, size_t at_most = 80);
 
 }  // namespace ppcbed

@@ -71,6 +71,7 @@ ppcbed_test(render_tests
 )
 ppcbed_test(cli_tests
   cli/bad_input_corpus_test.cc
+  cli/adversarial_pass3_test.cc
   cli/ppcbed_cli_test.cc
   cli/figure_test.cc
   cli/report_test.cc

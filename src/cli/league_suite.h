@@ -8,7 +8,7 @@
 //       controllers: [sappc, gppc, …]       names or scenario files (as sweep --controllers)
 //       grid: ["initial.x1=-1:1:5", …]      sweep axes
 //       quick_grid: ["initial.x1=-1:1:2"]   the grid of `league --quick` (default: grid)
-//       sets: ["spec.type=paper", …]        must state a spec (spec.type): the yardstick
+//       sets: ["spec.type=paper", …]        a spec (spec.type) here or in the scenario: the yardstick
 #pragma once
 
 #include <string>
@@ -18,6 +18,7 @@ namespace ppcbed {
 
 struct LeagueTask {
   std::string name;
+  std::string where;  // "<suite>:<line>", for messages about the task
   std::string scenario;
   std::vector<std::string> controllers;
   std::vector<std::string> grid, quick_grid, sets;

@@ -1,8 +1,11 @@
 #include "sweep_controllers.h"
 
+#include <algorithm>
 #include <filesystem>
 
+#include "config_error.h"
 #include "registry.h"
+#include "yaml_section.h"  // NearestWord
 
 namespace ppcbed {
 namespace fs = std::filesystem;
@@ -29,8 +32,23 @@ std::vector<ControllerChoice> ResolveControllers(const std::string& base_scenari
   const fs::path base(base_scenario);
   const std::string prefix = ScenarioPrefix(base.stem().string());
   std::vector<ControllerChoice> choices;
-  for (const auto& c : controllers) {
-    if (fs::path(c).extension() == ".yaml") {
+  std::vector<std::string> names;
+  for (const auto& entry : ControllerRegistry()) names.push_back(entry.name);
+  for (size_t k = 0; k < controllers.size(); ++k) {
+    const std::string& c = controllers[k];
+    if (c.empty()) throw ConfigError("--controllers: entry " + std::to_string(k + 1) + " is empty");
+    if (std::find(controllers.begin(), controllers.begin() + static_cast<long>(k), c) != controllers.begin() + static_cast<long>(k)) {
+      throw ConfigError("--controllers: '" + c + "' is given twice; its runs would be pooled under one label");
+    }
+    const bool file = fs::path(c).extension() == ".yaml";
+    if (!file && std::find(names.begin(), names.end(), c) == names.end()) {
+      std::string list;
+      for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+      const std::string near = NearestWord(c, names);
+      throw ConfigError("--controllers " + c + ": not a controller (" + list + ") nor a scenario file (.yaml)" +
+                        (near.empty() ? "" : "; did you mean '" + near + "'?"));
+    }
+    if (file) {
       choices.push_back({"", c, {}});
       continue;
     }

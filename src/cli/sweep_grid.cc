@@ -18,6 +18,8 @@ bool ToNumber(const std::string& text, double* out) {
 
 }  // namespace
 
+constexpr double kMaxRangePoints = 1e7;
+
 GridAxis ParseGridAxis(const std::string& spec) {
   const size_t eq = spec.find('=');
   if (eq == std::string::npos || eq == 0 || eq + 1 == spec.size()) {
@@ -32,8 +34,12 @@ GridAxis ParseGridAxis(const std::string& spec) {
     double a = 0, b = 0, n = 0;
     if (colon2 == std::string::npos || !ToNumber(rest.substr(0, colon), &a) ||
         !ToNumber(rest.substr(colon + 1, colon2 - colon - 1), &b) || !ToNumber(rest.substr(colon2 + 1), &n) ||
-        !std::isfinite(a) || !std::isfinite(b) || n < 1 || n != std::floor(n) || n > 1e7) {
+        !std::isfinite(a) || !std::isfinite(b) || n < 1 || n != std::floor(n)) {
       throw ConfigError("--grid " + spec + ": a range is a:b:n with finite numbers a, b and a whole count n >= 1");
+    }
+    if (n > kMaxRangePoints) {
+      throw ConfigError("--grid " + spec + ": a range has a whole count n of at most " + FormatCount(kMaxRangePoints) +
+                        " points (got n = " + FormatCount(n) + ")");
     }
     const long count = static_cast<long>(n);
     for (long i = 0; i < count; ++i) {

@@ -21,6 +21,19 @@ std::string Cell(const Json& value, int digits) {
   return value.is_number() ? FormatFixed(value.get<double>(), digits) : "–";
 }
 
+// A run folder's name as one table cell: control characters as \n-style escapes, '|' escaped.
+std::string NameCell(const std::string& name) {
+  std::string cell;
+  for (const unsigned char c : name) {
+    if (c == '\n') cell += "\\n";
+    else if (c == '\t') cell += "\\t";
+    else if (c < 0x20 || c == 0x7f) cell += "\\x" + std::string(1, "0123456789abcdef"[c >> 4]) + "0123456789abcdef"[c & 15];
+    else if (c == '|') cell += "\\|";
+    else cell += static_cast<char>(c);
+  }
+  return cell;
+}
+
 }  // namespace
 
 namespace {
@@ -66,7 +79,7 @@ std::string RunTable(const std::vector<std::string>& run_dirs) {
     const Json& finals = s["final_signals"];
     const char* decay = RoleColumn(OutputRole::kDecayRate);
     const Json delta = finals.contains(decay) ? finals[decay] : Json(nullptr);
-    table += "| " + std::filesystem::path(run_dirs[i]).filename().string() + " | " + s.value("controller", "?") + " | " +
+    table += "| " + NameCell(std::filesystem::path(run_dirs[i]).filename().string()) + " | " + s.value("controller", "?") + " | " +
              status + " | " + Cell(s["max_e_over_P"], 3) + " | " + Cell(s["settling_time"], 3) + " | " +
              Cell(s["peak_abs_u"], 2) + " | " + Cell(s["saturated_fraction"], 3) + " | " + Cell(s["iae"], 4) + " | " +
              Cell(delta, 3) + " |";

@@ -1,5 +1,7 @@
 #include "prepared_run.h"
 
+#include <mujoco/mujoco.h>
+
 #include <cmath>
 
 #include "closed_loop_recorder.h"
@@ -36,6 +38,23 @@ const char* IntegratorName(int integrator) {
   return "?";
 }
 
+// What the period arithmetic and the binding need of the model, said as the model's problem:
+// a positive timestep, a joint and an actuator, and the plant.reference_body that was named.
+void RequireDrivableModel(const mjModel& model, const Scenario& s, YamlSection& root) {
+  if (!(model.opt.timestep > 0) || !std::isfinite(model.opt.timestep)) {
+    root.Fail("model", "the model's <option timestep> is " + FormatDouble(model.opt.timestep) +
+                           " s; MuJoCo needs a positive timestep");
+  }
+  if (model.njnt == 0) root.Fail("model", "the model has no joint: the plant binds plant.joint (" + s.plant.joint + ")");
+  if (model.nu == 0) {
+    root.Fail("model", "the model has no actuator: the plant drives plant.actuator (" + s.plant.actuator + ")");
+  }
+  YamlSection plant = root.Section("plant");
+  if (plant.Has("reference_body") && mj_name2id(&model, mjOBJ_BODY, s.plant.reference_body.c_str()) < 0) {
+    plant.Fail("reference_body", "the model has no body named '" + s.plant.reference_body + "'");
+  }
+}
+
 // Loads the model, applies the physics overrides and binds the plant; returns the control period.
 double BuildMujocoPlant(PreparedRun* run, YamlSection& root, ModelCache* cache) {
   const Scenario& s = run->scenario;
@@ -45,6 +64,7 @@ double BuildMujocoPlant(PreparedRun* run, YamlSection& root, ModelCache* cache) 
     root.Fail("model", error.what());
   }
   const double timestep = run->model->opt.timestep;
+  RequireDrivableModel(*run->model, s, root);
   YamlSection physics = root.Section("physics");
   physics.Double("timestep", timestep);
   physics.String("integrator", std::string(IntegratorName(run->model->opt.integrator)));
@@ -113,9 +133,9 @@ void RequireBoundedWork(const Scenario& s, double control_period, int columns, Y
   if (updates <= s.max_control_updates) return;
   const double trace_mb = updates / s.trace_every * columns * 20.0 / 1e6;  // ~20 characters per field
   root.Fail("duration", FormatDouble(s.duration) + " s at a control period of " + FormatDouble(control_period) +
-                            " s is " + FormatSignificant(updates, 3) + " control updates (a trace of about " +
+                            " s is " + FormatCount(updates) + " control updates (a trace of about " +
                             FormatSignificant(trace_mb, 3) + " MB), more than outputs.max_control_updates = " +
-                            FormatDouble(s.max_control_updates) + "; raise outputs.max_control_updates to run it on purpose (outputs.trace_every: n keeps every n-th row)");
+                            FormatCount(s.max_control_updates) + "; raise outputs.max_control_updates to run it on purpose (outputs.trace_every: n keeps every n-th row)");
 }
 
 // initial.x3, initial.x4 given for a plant with fewer states (the ode section checks its own).

@@ -39,19 +39,24 @@ Eigen::VectorXd Scenario::InitialState(int order) const {
   return Eigen::Map<const Eigen::VectorXd>(all.data(), order);
 }
 
-ScenarioDocument LoadScenarioDocument(const std::string& path, const std::vector<std::string>& overrides) {
-  if (!std::filesystem::is_regular_file(path)) {
-    throw ConfigError(path + ": scenario file does not exist or is not a file");
+ScenarioDocument LoadScenarioDocument(const std::string& path, const std::vector<std::string>& overrides,
+                                      const std::string& kind) {
+  std::error_code error;
+  const std::filesystem::file_status status = std::filesystem::status(path, error);
+  if (std::filesystem::is_directory(status)) throw ConfigError(path + ": is a folder, not a " + kind + " file");
+  if (!std::filesystem::is_regular_file(status)) {
+    throw ConfigError(path + ": " + kind + " file does not exist or is not a file" +
+                      (error && error != std::errc::no_such_file_or_directory ? " (" + error.message() + ")" : ""));
   }
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(path + ": cannot read scenario file");
+  if (!in) throw ConfigError(path + ": cannot read " + kind + " file");
   std::stringstream text;
   text << in.rdbuf();
-  return ScenarioDocumentFromText(text.str(), path, overrides);
+  return ScenarioDocumentFromText(text.str(), path, overrides, kind);
 }
 
 ScenarioDocument ScenarioDocumentFromText(const std::string& text, const std::string& label,
-                                          const std::vector<std::string>& overrides) {
+                                          const std::vector<std::string>& overrides, const std::string& kind) {
   ScenarioDocument doc;
   doc.origin = std::make_shared<YamlOrigin>();
   doc.origin->file = label;
@@ -62,7 +67,10 @@ ScenarioDocument ScenarioDocumentFromText(const std::string& text, const std::st
                       ": YAML syntax error: " + error.msg);
   }
   if (!doc.root.IsDefined() || doc.root.IsNull()) doc.root = YAML::Node(YAML::NodeType::Map);
-  if (!doc.root.IsMap()) throw ConfigError(label + ": a scenario must be a mapping of keys, e.g. 'duration: 5'");
+  if (!doc.root.IsMap()) {
+    throw ConfigError(label + ": a " + kind + " must be a mapping of keys, e.g. " +
+                      (kind == "scenario" ? "'duration: 5'" : "'rule: …' and 'tasks: …'"));
+  }
   for (const auto& assignment : overrides) ApplyOverride(&doc, assignment);
   return doc;
 }
@@ -79,6 +87,10 @@ void ApplyOverride(ScenarioDocument* doc, const std::string& given) {
   }
   const std::string key = assignment.substr(0, eq);
   const std::string text = assignment.substr(eq + 1);
+  if (text.find_first_of("\r\n") != std::string::npos) {
+    throw ConfigError(flag + " " + key + ": the value holds a line break, which YAML would fold into a space; "
+                      "give it in a scenario file instead");
+  }
   YAML::Node value;
   try {
     value = YAML::Load(text);

@@ -97,12 +97,15 @@ struct ScenarioDocument {
 };
 
 // Reads `path` (throws ConfigError for a missing file or a YAML syntax error, with line and
-// column), then applies each "key=value" override (dotted key, YAML value).
-ScenarioDocument LoadScenarioDocument(const std::string& path, const std::vector<std::string>& overrides);
+// column), then applies each "key=value" override (dotted key, YAML value). `kind` names the
+// document in messages ("scenario", "suite").
+ScenarioDocument LoadScenarioDocument(const std::string& path, const std::vector<std::string>& overrides,
+                                      const std::string& kind = "scenario");
 
 // The same from text in memory; `label` names it in errors (the fuzz target uses this).
 ScenarioDocument ScenarioDocumentFromText(const std::string& text, const std::string& label,
-                                          const std::vector<std::string>& overrides);
+                                          const std::vector<std::string>& overrides,
+                                          const std::string& kind = "scenario");
 
 // Applies one "dotted.key=value" override to `doc` (from --set; one written "--grid key=value"
 // came from a sweep axis, and errors about it name --grid). Throws ConfigError for bad syntax.

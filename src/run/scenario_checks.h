@@ -13,8 +13,11 @@
 
 namespace ppcbed::check {
 
+// "finite" is said where it is the problem: +inf is positive.
 inline std::string Positive(double x) {
-  return x > 0 && std::isfinite(x) ? "" : "must be a positive number (got " + FormatDouble(x) + ")";
+  if (x > 0 && std::isfinite(x)) return "";
+  return std::string(std::isinf(x) ? "must be a finite positive number" : "must be a positive number") + " (got " +
+         FormatDouble(x) + ")";
 }
 
 inline std::string Finite(double x) { return std::isfinite(x) ? "" : "must be finite (got " + FormatDouble(x) + ")"; }

@@ -19,6 +19,7 @@ class ScenarioReader {
     *x = section_.String(key, *x, choices);
   }
   void OptionalWord(const std::string& key, std::string* x, const std::vector<std::string>& choices) {
+    section_.Allow(key);
     if (section_.Has(key)) *x = section_.String(key, std::nullopt, choices);
   }
   void Text(const std::string& key, std::string* x) { *x = section_.String(key, *x); }
@@ -31,6 +32,7 @@ class ScenarioReader {
   }
   template <class CheckFn>
   void Number(const std::string& key, std::optional<double>* x, CheckFn check) {
+    section_.Allow(key);
     if (!section_.Has(key)) return;
     *x = section_.Double(key);
     Check(key, check(**x));
@@ -48,14 +50,17 @@ class ScenarioReader {
   void Flag(const std::string& key, bool* x) { *x = section_.Bool(key, *x); }
   void Numbers(const std::string& key, std::vector<double>* x) { *x = section_.Vector(key); }
   void Rows(const std::string& key, std::vector<std::vector<double>>* x, bool required) {
+    section_.Allow(key);
     if (required || section_.Has(key)) *x = section_.Rows(key);
   }
   void Regressor(const std::string& key, ppcbed::Regressor* x, bool required) {
+    section_.Allow(key);
     if (required || section_.Has(key)) *x = section_.Regressor(key);
   }
 
   template <class Visit>
   void Section(const std::string& key, bool always, Visit visit) {
+    section_.Allow(key);
     if (!always && !section_.Has(key)) return;
     YamlSection sub = section_.Section(key);
     ScenarioReader reader(sub);
@@ -64,6 +69,7 @@ class ScenarioReader {
   }
   template <class T, class Visit>
   void OptionalSection(const std::string& key, std::optional<T>* x, bool required, Visit visit) {
+    section_.Allow(key);
     if (!required && !section_.Has(key)) return;
     YamlSection sub = section_.Section(key, true);
     ScenarioReader reader(sub);

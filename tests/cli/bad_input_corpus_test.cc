@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "test_support.h"
+#include "corpus_runner.h"
 
 namespace ppcbed {
 namespace {
@@ -19,11 +19,7 @@ namespace {
 namespace fs = std::filesystem;
 using testing::SourcePath;
 
-struct Case {
-  std::string args;
-  int code;
-  std::vector<std::string> words;
-};
+using Case = testing::CorpusCase;
 
 const std::map<std::string, std::string>& Fixtures() {
   static const std::map<std::string, std::string> fixtures = {
@@ -71,7 +67,7 @@ std::vector<Case> Corpus() {
       {"run {E3} --out {OUT} --set controller.theta_max=[1]", 2, {"controller.theta_max", "expected a number"}},
       {"run {E3} --out {OUT} --set controller.lambda=x", 2, {"controller.lambda", "expected a number"}},
       {"run {E3} --out {OUT} --set controller.rho1=.nan", 2, {"controller.rho1"}},
-      {"run {E3} --out {OUT} --set controller.c=[1,x]", 2, {"controller.c", "entry 1"}},
+      {"run {E3} --out {OUT} --set controller.c=[1,x]", 2, {"controller.c", "entry 2 is not a number"}},
       {"run {E3} --out {OUT} --set controller.phi2=5", 2, {"controller.phi2", "expected a list with one entry per parameter"}},
       {"run {MSD} --out {OUT} --set controller.kp=abc", 2, {"controller.kp", "expected a number"}},
       {"run {E3} --out {OUT} --set controller.gamma=.inf", 2, {"controller.gamma", "finite"}},
@@ -209,54 +205,20 @@ std::vector<Case> Corpus() {
   };
 }
 
-class BadInputCorpusTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = testing::TempOut("corpus");
-    fs::create_directories(dir_);
-    for (const auto& [name, text] : Fixtures()) {
-      std::string content = std::regex_replace(text, std::regex("MODEL"), SourcePath("models/msd.xml"));
-      std::ofstream(dir_ / (name + ".yaml")) << content;
-    }
-  }
-  std::string Expand(const std::string& args, int n) const {
-    std::string s = args;
-    const std::map<std::string, std::string> names = {
-        {"{E3}", SourcePath("scenarios/paper/e3_sappc.yaml")},
-        {"{E2}", SourcePath("scenarios/paper/e2_sappc.yaml")},
-        {"{MSD}", SourcePath("scenarios/msd_pd.yaml")},
-        {"{N3}", SourcePath("scenarios/higher_order/pendulum_lag_sappc.yaml")},
-        {"{OUT}", (dir_ / ("out" + std::to_string(n))).string()},
-    };
-    for (const auto& [key, value] : names) {
-      for (size_t at; (at = s.find(key)) != std::string::npos;) s.replace(at, key.size(), value);
-    }
-    for (size_t at; (at = s.find("{F:")) != std::string::npos;) {
-      const size_t end = s.find('}', at);
-      s.replace(at, end - at + 1, (dir_ / (s.substr(at + 3, end - at - 3) + ".yaml")).string());
-    }
-    return s;
-  }
-  fs::path dir_;
-};
-
 // In four shards (each case starts the executable, about 0.3 s of dynamic loading), so that
 // ctest -j can spread them.
-class BadInputCorpusShard : public BadInputCorpusTest, public ::testing::WithParamInterface<int> {};
+class BadInputCorpusShard : public ::testing::TestWithParam<int> {};
 constexpr int kShards = 4;
 
 TEST_P(BadInputCorpusShard, EveryCaseExitsAsExpectedNamingTheCulprit) {
+  std::map<std::string, std::string> fixtures;
+  for (const auto& [name, text] : Fixtures()) {
+    fixtures[name] = std::regex_replace(text, std::regex("MODEL"), SourcePath("models/msd.xml"));
+  }
+  const testing::CorpusRunner runner("corpus", fixtures);
   const std::vector<Case> corpus = Corpus();
   EXPECT_GE(corpus.size(), 100u);
-  for (size_t n = static_cast<size_t>(GetParam()); n < corpus.size(); n += kShards) {
-    const Case& c = corpus[n];
-    const std::string args = Expand(c.args, static_cast<int>(n));
-    const testing::CommandResult r = testing::RunPpcbed(args);
-    EXPECT_EQ(r.code, c.code) << c.args << "\n" << r.output;
-    for (const auto& word : c.words) {
-      EXPECT_NE(r.output.find(word), std::string::npos) << c.args << ": no '" << word << "' in\n" << r.output;
-    }
-  }
+  runner.RunShard(corpus, GetParam(), kShards);
 }
 
 INSTANTIATE_TEST_SUITE_P(Shards, BadInputCorpusShard, ::testing::Range(0, kShards));
