@@ -124,7 +124,11 @@ int RunLeague(const LeagueOptions& o) {
     if (!o.merge.empty()) {
       std::vector<std::string> shards;
       for (const auto& dir : o.merge) shards.push_back((fs::path(dir) / task.name).string());
-      MergeSweeps(shards, (fs::path(o.out_dir) / task.name).string(), o.force);
+      try {
+        MergeSweeps(shards, (fs::path(o.out_dir) / task.name).string(), o.force);
+      } catch (const InputError& error) {
+        throw InputError("--merge, task '" + task.name + "': " + error.what());
+      }
       continue;
     }
     const int code = RunSweep(TaskSweep(o, task));
@@ -146,7 +150,7 @@ Subcommand AddLeagueCommand(CLI::App& app) {
   auto o = std::make_shared<LeagueOptions>();
   CLI::App* league = app.add_subcommand("league", "rank every controller of a suite on every task by the task's spec");
   league->add_option("suite", o->suite, "suite YAML file (benchmarks/…)")->required();
-  league->add_option("--threads", o->threads, "worker threads (default: the core count)")->check(CLI::NonNegativeNumber);
+  league->add_option("--threads", o->threads, "worker threads (default: the core count)")->check(CLI::Range(0, 1 << 20));
   league->add_option("--shard", o->shard, "run slice i/N of every task's grid");
   league->add_option("--merge", o->merge, "join the shard folders of earlier --shard calls (comma-separated)")
       ->delimiter(',');

@@ -439,7 +439,7 @@ Subcommand AddSweepCommand(CLI::App& app) {
   sweep->add_option("--set", o->sets, "override a key in every run (repeatable)");
   sweep->add_option("--controllers", o->controllers, "controllers to compare, names or scenario files (comma-separated)")
       ->delimiter(',');
-  sweep->add_option("--threads", o->threads, "worker threads (default: the core count)")->check(CLI::NonNegativeNumber);
+  sweep->add_option("--threads", o->threads, "worker threads (default: the core count)")->check(CLI::Range(0, 1 << 20));
   sweep->add_option("--shard", o->shard, "run slice i/N of the grid (for Slurm arrays, GNU parallel)");
   sweep->add_flag("--resume", o->resume, "skip the grid points already in <out>/sweep.csv");
   sweep->add_flag("--force", o->force, "replace a sweep already in the output folder");

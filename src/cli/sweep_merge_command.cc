@@ -78,13 +78,16 @@ void AddShard(const std::string& dir, MergedShards* merged) {
   }
 }
 
-void CheckComplete(const MergedShards& merged) {
+void CheckComplete(const MergedShards& merged, const std::vector<std::string>& shard_dirs) {
   const long size = merged.grid["size"];
   if (static_cast<long>(merged.seen.size()) == size) return;
   long first_missing = 0;
   while (merged.seen.count(first_missing) > 0) ++first_missing;
+  std::string dirs;
+  for (const auto& d : shard_dirs) dirs += (dirs.empty() ? "" : ", ") + d;
   throw InputError(std::to_string(size - static_cast<long>(merged.seen.size())) + " of " + std::to_string(size) +
-                   " grid points are missing (first: index " + std::to_string(first_missing) + ")");
+                   " grid points are missing from the shards " + dirs + " (first: index " +
+                   std::to_string(first_missing) + "); a shard is missing or unfinished");
 }
 
 }  // namespace
@@ -98,7 +101,7 @@ int MergeSweeps(const std::vector<std::string>& shard_dirs, const std::string& o
       throw InputError((fs::path(dir) / "sweep.json").string() + ": not a sweep manifest (" + error.what() + ")");
     }
   }
-  CheckComplete(merged);
+  CheckComplete(merged, shard_dirs);
   ClaimOutputFolder(out_dir, {"sweep.csv"}, force, "a sweep");
   const fs::path out(out_dir);
   WriteSortedSweepCsv((out / "sweep.csv").string(), std::move(merged.csv));

@@ -104,13 +104,12 @@ TEST(RunFailuresTest, AFolderBeingWrittenIsRefusedToASecondRun) {
 
 TEST(RunFailuresTest, SigintEndsTheRunAsInterruptedWithItsFilesWritten) {
   const fs::path out = Out("sigint");
-  // Interrupt once the run has started writing its trace.
+  // Interrupt once the run has written rows (the trace's first 1 MB buffer reached the file).
   const int code = ppcbed::testing::InterruptPpcbed(
       {"run", SourcePath("scenarios/paper/e3_sappc.yaml"), "--out", out.string(), "--set", "duration=100000",
        "--set", "outputs.max_control_updates=1e9"}, [&] {
-        if (!fs::exists(out / "trace.csv.partial")) return false;
-        std::this_thread::sleep_for(std::chrono::milliseconds(200));
-        return true;
+        std::error_code missing;
+        return fs::file_size(out / "trace.csv.partial", missing) > 0 && !missing;
       });
   EXPECT_EQ(code, 130);
   const nlohmann::json s = Summary(out);

@@ -130,8 +130,9 @@ TEST(SweepTest, MergeRefusesMissingAndDuplicatedShards) {
     MergeSweeps(shards, Out("mmissing").string(), false);
     FAIL();
   } catch (const std::runtime_error& error) {
-    EXPECT_NE(std::string(error.what()).find("6 of 18 grid points are missing (first: index 2)"), std::string::npos)
+    EXPECT_NE(std::string(error.what()).find("6 of 18 grid points are missing from the shards "), std::string::npos)
         << error.what();
+    EXPECT_NE(std::string(error.what()).find("(first: index 2)"), std::string::npos) << error.what();
   }
   try {
     MergeSweeps({shards[0], shards[0]}, Out("mdup").string(), false);

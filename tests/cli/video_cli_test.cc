@@ -205,12 +205,12 @@ TEST(VideoCliTest, BadVideoSettingsAreNamed) {
 TEST(VideoCliTest, InterruptDuringRenderLeavesAPlayableVideoOfTheFramesSoFar) {
   const fs::path out = TempOut("video_interrupt");
   // 30 s at 30 fps: 901 frames, several seconds of rendering; the simulation is done in 0.2 s
-  // (its trace.csv takes its final name then), long before the render.
+  // (its trace.csv takes its final name then), long before the render. The signal goes once
+  // both hold and the encoder has written frames (the file has grown), whatever the load.
   const int code = ppcbed::testing::InterruptPpcbed(
       {"run", E3("sappc"), "--set", "duration=30", "--video", "--video-size", "640x360", "--out", out.string()}, [&] {
-        if (!fs::exists(out / "trace.csv") || !fs::exists(out / "video.partial.mp4")) return false;
-        std::this_thread::sleep_for(std::chrono::milliseconds(500));
-        return true;
+        std::error_code missing;
+        return fs::exists(out / "trace.csv") && fs::file_size(out / "video.partial.mp4", missing) > 32 * 1024 && !missing;
       });
   EXPECT_EQ(code, 130);
   const nlohmann::json s = Summary(out);
