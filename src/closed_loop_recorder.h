@@ -41,6 +41,10 @@ class ClosedLoopRecorder {
   void Record(double t, const Eigen::VectorXd& x, const Eigen::VectorXd& measured, double yd, double v, double u,
               const Eigen::VectorXd& signals);
   void End(RunStatus status, double t, const std::string& signal, double value, const std::string& reason);
+  // Adds what caused the end to its reason ("…: controller.phi2 entry 1 (x2/0) is inf at …").
+  void ExplainEnd(const std::string& cause) {
+    if (!cause.empty()) metrics_.reason += ": " + cause;
+  }
 
   bool running() const { return metrics_.status == RunStatus::kOk; }
   // `end_time` is reached with error `e_end` when the run completed.

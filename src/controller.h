@@ -81,6 +81,9 @@ class Controller {
   // How the controller's recorded programs run now ("recursion: compiled (…)", one entry a
   // program; tiered_program.h); empty for a controller without programs.
   virtual std::vector<std::string> Runners() const { return {}; }
+  // Why the command at `context` is not finite, when the controller can tell (a regressor that
+  // is NaN or infinite there); "" otherwise. Asked only after a run has diverged.
+  virtual std::string NonFiniteCause(const ControlContext& /*context*/) const { return ""; }
 
  protected:
   // Filled by the derived constructor, never changed after it.

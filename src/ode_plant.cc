@@ -82,10 +82,13 @@ void OdePlant::Advance(double t0, double v) {
   } catch (const std::exception& error) {
     fault_ = std::string("ODE integration failed at t=") + FormatDouble(t0) + ": " + error.what();
   }
-  for (int k = 0; k < n; ++k) x_[k] = y[k];
   for (int k = 0; k < n && !fault_; ++k) {
-    if (!std::isfinite(x_[k])) fault_ = "ODE state x" + std::to_string(k + 1) + " is not finite at t=" + FormatDouble(t0);
+    if (std::isfinite(y[k])) continue;
+    fault_ = "ODE state x" + std::to_string(k + 1) + " is not finite at t=" + FormatDouble(t0);
+    const std::string cause = NonFiniteRegressorEntry(spec_.phi, x_.data(), n, "ode.phi");
+    if (!cause.empty()) *fault_ += ": " + cause;  // at the state the period started from
   }
+  for (int k = 0; k < n; ++k) x_[k] = y[k];
 }
 
 }  // namespace ppcbed

@@ -4,10 +4,12 @@
 // component of θ, one column per state).
 #pragma once
 
+#include <cmath>
 #include <string>
 #include <vector>
 
 #include "expression.h"
+#include "number_format.h"
 
 namespace ppcbed {
 
@@ -61,5 +63,25 @@ class Regressor {
  private:
   std::vector<Expression> entries_;
 };
+
+// The first entry of φ_1 … φ_n that is not finite at x, as "<key>2 entry 1 (x2/0) is inf at
+// x = (1, 0)", or "": what made a command or a state derivative non-finite. `key` is the
+// scenario's prefix ("controller.phi", "ode.phi"); x has the plant's order.
+inline std::string NonFiniteRegressorEntry(const std::vector<Regressor>& phi, const double* x, int order,
+                                           const std::string& key) {
+  for (size_t i = 0; i < phi.size(); ++i) {
+    const std::vector<Expression>& entries = phi[i].entries();
+    for (size_t j = 0; j < entries.size(); ++j) {
+      const double value = entries[j].Evaluate<double>(x);
+      if (std::isfinite(value)) continue;
+      std::string at;
+      for (int k = 0; k < order; ++k) at += (k == 0 ? "" : ", ") + FormatDouble(x[k]);
+      const std::string& text = entries[j].text();
+      return key + std::to_string(i + 1) + " entry " + std::to_string(j + 1) + " (" +
+             (text.size() > 80 ? text.substr(0, 80) + "…" : text) + ") is " + FormatDouble(value) + " at x = (" + at + ")";
+    }
+  }
+  return "";
+}
 
 }  // namespace ppcbed

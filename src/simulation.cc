@@ -94,12 +94,15 @@ RunMetrics Simulate(Plant& plant, const Controller& controller, const Simulation
     if (!recorder.StateOk(t, x)) break;
     out.funnel_violated = false;
     controller.Evaluate(context, s, &out);
-    if (!recorder.OutputOk(t, x[0] - context.reference.value[0], out)) break;
+    if (!recorder.OutputOk(t, x[0] - context.reference.value[0], out)) {
+      if (!std::isfinite(out.v)) recorder.ExplainEnd(controller.NonFiniteCause(context));
+      break;
+    }
 
     plant.Advance(t, actuator ? actuator->Apply(t, out.v) : out.v);
     recorder.Record(t, x, context.x, context.reference.value[0], out.v, plant.applied_input(), out.signals);
     if (plant.fault()) {
-      recorder.End(RunStatus::kDiverged, t, "plant", 0.0, *plant.fault());
+      recorder.End(RunStatus::kDiverged, t, "plant", NAN, *plant.fault());
       break;
     }
     StepControllerState(out, T, &s);

@@ -294,6 +294,10 @@ void PpcBackstepping::WriteSignals(const Envelope& env, const RecursionResult& f
   signal.segment(slots_.theta_hat, r_) = s.head(r_);
 }
 
+std::string PpcBackstepping::NonFiniteCause(const ControlContext& context) const {
+  return NonFiniteRegressorEntry(params_.phi, context.x.data(), static_cast<int>(context.x.size()), "controller.phi");
+}
+
 std::vector<std::string> PpcBackstepping::Runners() const {
   std::vector<std::string> runners;
   if (recursion_->operations() > 0) runners.push_back("recursion: " + recursion_->program().runner());

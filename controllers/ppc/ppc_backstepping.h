@@ -117,6 +117,7 @@ class PpcBackstepping final : public Controller {
   double InitialMu0(const ControlContext& context) const;
   const PpcParams& params() const { return params_; }
   std::vector<std::string> Runners() const override;
+  std::string NonFiniteCause(const ControlContext& context) const override;
   const BacksteppingRecursion& recursion() const { return *recursion_; }
   const DecayEnvelope& envelope() const { return *envelope_; }  // its program size (bench)
 

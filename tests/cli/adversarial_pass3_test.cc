@@ -83,6 +83,13 @@ std::vector<Case> Corpus() {
       {"run {E2} --out {OUT} --set 'controller.phi2=[0/0]'", 2, {"controller.phi2", "reads no state is nan"}},
       {"run {E2} --out {OUT} --set 'controller.phi2=[sinh(1000)*x1]'", 2, {"controller.phi2", "reads no state is inf"}},
       {"run {E2} --out {OUT} --set 'ode.phi2=[0/0]'", 2, {"ode.phi2", "reads no state is nan"}},
+      // W2 at run time: the regressor that is not finite is named, with the state; a plant
+      // fault's value is null, not 0.
+      {"run {E2} --out {OUT} --set 'controller.phi2=[x2/0]'", 4,
+       {"commanded input is not finite: controller.phi2 entry 1 (x2/0) is nan at x = (1, 0)"}},
+      {"run {E2} --out {OUT} --set 'controller.phi2=[1/(x1-x1)]'", 4, {"controller.phi2 entry 1 (1/(x1-x1)) is inf"}},
+      {"run {E2} --out {OUT} --set 'ode.phi2=[log(x1-10)]'", 4,
+       {"is not finite at t=0: ode.phi2 entry 1 (log(x1-10)) is nan at x = (1, 0)"}},
       // W3: hex literals are not in the grammar.
       {"run {E2} --out {OUT} --set 'controller.phi2=[0x10*x1]'", 2, {"controller.phi2", "malformed number", "no hex"}},
       {"run {E2} --out {OUT} --set 'controller.phi2=[0x1p3*x1]'", 2, {"controller.phi2", "malformed number"}},
