@@ -227,7 +227,7 @@ void ProgramCache::Evict() const {
   std::sort(objects.begin(), objects.end(), [](const Object& a, const Object& b) {
     return a.used.tv_sec != b.used.tv_sec ? a.used.tv_sec < b.used.tv_sec : a.used.tv_nsec < b.used.tv_nsec;
   });
-  for (size_t k = 0; total > limit_bytes_ && k + 1 < objects.size(); ++k) {  // never the newest
+  for (size_t k = 0; total > limit_bytes_ && k + 1 < objects.size(); ++k) {  // never the last used
     fs::remove(objects[k].path, error);
     fs::remove(fs::path(objects[k].path).replace_extension(".sum"), error);
     total -= objects[k].bytes;
