@@ -29,19 +29,24 @@ demo: build
 test: build fuzz sanitize
 	@cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
+# The sanitizer configuration: clang with AddressSanitizer and UndefinedBehaviorSanitizer (with
+# float-cast-overflow, which GCC's does not check) and libFuzzer's coverage instrumentation, so
+# that the suite under the sanitizers and the fuzz targets come from one compile of the tree.
+SANITIZE_CONFIGURE = CC=clang CXX=clang++ cmake -S . -B build-sanitize -DPPCBED_SANITIZE=ON -DPPCBED_FUZZ=ON \
+	-DCMAKE_BUILD_TYPE=RelWithDebInfo $(UNITY) >/dev/null
+
 # libFuzzer on the scenario and --set parsers, and on the readers of ppcbed's own output files,
 # each from its corpus in the repo: FUZZ_RUNS inputs from FUZZ_SEED (repeatable), at most
 # FUZZ_SECONDS each.
 fuzz: deps
-	@CC=clang CXX=clang++ cmake -S . -B build-fuzz -DPPCBED_FUZZ=ON -DBUILD_TESTING=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo $(UNITY) >/dev/null
-	@cmake --build build-fuzz -j $(JOBS) --target scenario_fuzzer reader_fuzzer
-	@./scripts/fuzz.sh build-fuzz/fuzz/scenario_fuzzer $(FUZZ_SECONDS) $(FUZZ_RUNS) $(FUZZ_SEED) fuzz/corpus
-	@./scripts/fuzz.sh build-fuzz/fuzz/reader_fuzzer $(FUZZ_SECONDS) $(FUZZ_RUNS) $(FUZZ_SEED) fuzz/reader_corpus
+	@$(SANITIZE_CONFIGURE)
+	@cmake --build build-sanitize -j $(JOBS) --target scenario_fuzzer reader_fuzzer
+	@./scripts/fuzz.sh build-sanitize/fuzz/scenario_fuzzer $(FUZZ_SECONDS) $(FUZZ_RUNS) $(FUZZ_SEED) fuzz/corpus
+	@./scripts/fuzz.sh build-sanitize/fuzz/reader_fuzzer $(FUZZ_SECONDS) $(FUZZ_RUNS) $(FUZZ_SEED) fuzz/reader_corpus
 
-# The whole suite built by clang with AddressSanitizer and UndefinedBehaviorSanitizer (with
-# float-cast-overflow, which GCC's does not check); any report fails.
+# The whole suite in the sanitizer configuration; any report fails.
 sanitize: deps
-	@CC=clang CXX=clang++ cmake -S . -B build-sanitize -DPPCBED_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo $(UNITY) >/dev/null
+	@$(SANITIZE_CONFIGURE)
 	@cmake --build build-sanitize -j $(JOBS)
 	@cd build-sanitize && ctest --output-on-failure -j $(JOBS)
 
@@ -52,4 +57,4 @@ bench: build
 	@for b in controller_bench stepping_bench sweep_bench video_bench; do echo "== $$b"; $(BUILD)/bench/$$b || exit 1; done
 
 clean:
-	rm -rf $(BUILD) build-fuzz build-sanitize
+	rm -rf $(BUILD) build-sanitize

@@ -10,15 +10,16 @@ runs=${3:-60000}
 seed=${4:-1}
 corpus=${5:-fuzz/corpus}
 name=$(basename "$fuzzer")
+out=$(dirname "$(dirname "$fuzzer")")  # the build folder: its log and any crash's input go there
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-mkdir -p "$work/corpus" build-fuzz/artifacts
+mkdir -p "$work/corpus" "$out/artifacts"
 cp "$corpus"/* "$work/corpus/"
-log=build-fuzz/$name.log
+log=$out/$name.log
 if ! "$fuzzer" -seed="$seed" -runs="$runs" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 \
-      -artifact_prefix=build-fuzz/artifacts/ "$work/corpus" >"$log" 2>&1; then
+      -artifact_prefix="$out/artifacts/" "$work/corpus" >"$log" 2>&1; then
   tail -n 40 "$log" >&2
-  echo "fuzz: $name found a crash; its input is in build-fuzz/artifacts/ —" \
+  echo "fuzz: $name found a crash; its input is in $out/artifacts/ —" \
        "copy it into fuzz/regressions/ and fix the code it reached" >&2
   exit 1
 fi

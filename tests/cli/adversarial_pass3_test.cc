@@ -382,3 +382,42 @@ TEST(AdversarialPass3, LinksAndFoldersInPlaceOfFilesAreNamed) {
 
 }  // namespace
 }  // namespace ppcbed
+
+namespace ppcbed {
+namespace {
+
+// B2: with default settings a sweep that reaches the compile threshold goes on while the
+// compiler hangs (the compile is in the background, killed at its timeout); it used to stall.
+TEST(AdversarialPass3, ASweepGoesOnWhileItsCompilerHangs) {
+  const fs::path root = testing::TempOut("pass3_hung_sweep");
+  fs::create_directories(root);
+  const fs::path compiler = root / "hung-cc";
+  std::ofstream(compiler) << "#!/bin/sh\ncase \"$1\" in --version|-dumpmachine) exec " PPCBED_TEST_C_COMPILER
+                             " \"$1\";; esac\nexec sleep 600\n";
+  fs::permissions(compiler, fs::perms::owner_all);
+  // The flexible joint's recursion (about 1400 operations an update) reaches the threshold of
+  // compiling within the first 40 s of simulated time.
+  const testing::CommandResult r = testing::RunShell(
+      "PPCBED_CACHE_DIR=" + (root / "cache").string() + " PPCBED_CC=" + compiler.string() +
+      " PPCBED_COMPILE_TIMEOUT=1 " PPCBED_EXECUTABLE " sweep " + SourcePath("scenarios/flexible_joint/track_sappc.yaml") +
+      " --grid sensors.seed=1:12:12 --set duration=5 --threads 2 --out " + (root / "sweep").string());
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("warning: compiling a controller program failed"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("gave no answer within 1 s"), std::string::npos) << r.output;
+  EXPECT_EQ(Lines(root / "sweep" / "sweep.csv"), 13);
+}
+
+// W26: a run folder whose name holds a line break stays one row of the table.
+TEST(AdversarialPass3, TableRowsEscapeControlCharactersInRunNames) {
+  const fs::path root = testing::TempOut("pass3_newline");
+  fs::create_directories(root);
+  const std::string folder = root.string() + "/a$'\\n'b";
+  ASSERT_EQ(testing::RunShell("bash -c \"" PPCBED_EXECUTABLE " run " + SourcePath("scenarios/paper/e3_sappc.yaml") +
+                              " --set duration=0.2 --out " + folder + "\"").code, 0);
+  const testing::CommandResult table = testing::RunShell("bash -c \"" PPCBED_EXECUTABLE " table " + folder + "\"");
+  EXPECT_EQ(table.code, 0) << table.output;
+  EXPECT_NE(table.output.find("| a\\nb | sappc |"), std::string::npos) << table.output;
+}
+
+}  // namespace
+}  // namespace ppcbed
