@@ -130,6 +130,13 @@ std::string ElfProblem(const std::string& bytes) {
   return "";
 }
 
+std::string ObjectFileProblem(const fs::path& object) {
+  std::string bytes;
+  std::string problem = ReadPrivateFile(object, kLargestObject, &bytes);
+  if (problem.empty()) problem = ElfProblem(bytes);
+  return problem.empty() ? "" : "the compiled object " + object.filename().string() + ": " + problem;
+}
+
 ProgramCache::ProgramCache(fs::path folder, std::uintmax_t limit_bytes)
     : folder_(std::move(folder)), limit_bytes_(limit_bytes), problem_(OpenFolder(folder_)) {}
 

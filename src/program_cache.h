@@ -56,6 +56,10 @@ class ProgramCache {
   std::string problem_;
 };
 
+// "" when `object` is a private file of ours (not writable by others) and a whole ELF object;
+// else what is wrong with it.
+std::string ObjectFileProblem(const std::filesystem::path& object);
+
 // "" when an ELF file of `bytes` is whole: its header, program and section headers and every
 // loadable segment lie inside it; else what is missing.
 std::string ElfProblem(const std::string& bytes);

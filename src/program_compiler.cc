@@ -2,6 +2,7 @@
 
 #include <dlfcn.h>
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -90,6 +91,7 @@ std::string Compile(const std::string& source, const std::vector<std::string>& f
   std::error_code ignored;
   fs::remove(c_file, ignored);
   if (!outcome.ok) fs::remove(object, ignored);
+  if (outcome.ok) chmod(object.c_str(), 0600);  // the compiler's umask may have left it group-writable
   return outcome.problem;
 }
 
@@ -105,31 +107,14 @@ LoadedProgram CompileUncached(const std::string& source, const std::vector<std::
   }
   const fs::path object = folder / "program.so";
   loaded.problem = Compile(source, flags, settings, limits, object);
-  if (loaded.problem.empty()) {
-    std::string bytes;
-    std::error_code ignored;
-    bytes.resize(static_cast<size_t>(fs::file_size(object, ignored)));
-    if (FILE* f = std::fopen(object.c_str(), "rb")) {
-      bytes.resize(std::fread(bytes.data(), 1, bytes.size(), f));
-      std::fclose(f);
-    }
-    const std::string elf = ElfProblem(bytes);
-    loaded.problem = elf.empty() ? Load(object, &loaded.function) : "the compiled object " + elf;
-    loaded.where = "compiled for this process only";
-  }
+  if (loaded.problem.empty()) loaded.problem = ObjectFileProblem(object);
+  if (loaded.problem.empty()) loaded.problem = Load(object, &loaded.function);
+  loaded.where = "compiled for this process only";
   std::error_code ignored;
   fs::remove_all(folder, ignored);
   if (!loaded.problem.empty()) loaded.function = nullptr;
   return loaded;
 }
-
-}  // namespace
-
-std::vector<std::string> CompilerWords(const CompileSettings& settings) {
-  return settings.compiler.empty() ? std::vector<std::string>{PPCBED_C_COMPILER} : settings.compiler;
-}
-
-namespace {
 
 LoadedProgram Find(const std::string& source, const std::vector<std::string>& flags, const CompileSettings& settings,
                    bool compile, const std::atomic<bool>* cancel) {
@@ -160,8 +145,8 @@ LoadedProgram Find(const std::string& source, const std::vector<std::string>& fl
   if (loaded.problem.empty()) loaded.problem = cache.Store(key, scratch);
   if (loaded.problem.empty()) loaded.problem = cache.Verify(key);
   if (loaded.problem.empty()) loaded.problem = Load(object, &loaded.function);
-  if (loaded.problem.empty()) loaded.where = object.string();
-  else loaded.function = nullptr;
+  loaded.where = object.string();
+  if (!loaded.problem.empty()) loaded.function = nullptr;
   return loaded;
 }
 
@@ -176,6 +161,10 @@ LoadedProgram FindOrCompile(const std::string& source, const std::vector<std::st
                            "; it stays interpreted (the same results, more slowly)");
   }
   return loaded;
+}
+
+std::vector<std::string> CompilerWords(const CompileSettings& settings) {
+  return settings.compiler.empty() ? std::vector<std::string>{PPCBED_C_COMPILER} : settings.compiler;
 }
 
 }  // namespace ppcbed

@@ -256,6 +256,19 @@ TEST(ProgramCacheTest, AFolderOthersCanWriteIsNotUsed) {
   EXPECT_NE(ProgramCache({}, 1u << 30).Problem(), "") << "no folder: no cache";
 }
 
+// A cache folder others can write is not used: the program is compiled for this process only,
+// and nothing is written into that folder.
+TEST(ProgramCacheTest, ASharedFolderIsNeverWrittenNorLoadedFrom) {
+  const fs::path folder = testing::TempOut("program_cache_open");
+  fs::create_directories(folder);
+  fs::permissions(folder, fs::perms::all);
+  const testing::ScopedCompileSettings compile(folder, Mode::kNow);
+  const TieredProgram tiered(Sample(12.0));
+  ExpectSameAsInterpreter(tiered);
+  EXPECT_EQ(tiered.runner(), "compiled (compiled for this process only)");
+  EXPECT_TRUE(fs::is_empty(folder));
+}
+
 // With neither HOME nor XDG_CACHE_HOME, the account's home: never a fixed name in /tmp.
 TEST(CompileSettingsTest, TheDefaultFolderIsNeverShared) {
   const std::string home = std::getenv("HOME") ? std::getenv("HOME") : "", xdg = std::getenv("XDG_CACHE_HOME") ? std::getenv("XDG_CACHE_HOME") : "";
