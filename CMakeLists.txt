@@ -14,7 +14,6 @@ find_package(mujoco 2.2 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-find_package(CLI11 REQUIRED)
 # OpenCV from Debian's light component packages (libopencv-{core,imgproc,videoio}-dev), which
 # ship no OpenCVConfig.cmake; libopencv-dev would pull Qt, VTK and MPI. videoio is linked by the
 # video module and the video tests only (render/CMakeLists.txt).
@@ -22,6 +21,10 @@ find_path(OPENCV_INCLUDE_DIR opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)
 foreach(component core imgproc videoio)
   find_library(OPENCV_${component}_LIBRARY opencv_${component} REQUIRED)
 endforeach()
+
+option(PPCBED_WITH_CLI "Build the ppcbed command line (needs CLI11)" ON)
+option(PPCBED_WITH_VIDEO "Build with off-screen OpenGL (OSMesa) and the H.264 encoder module (OpenCV videoio)" ON)
+include(GNUInstallDirs)
 
 set(PPCBED_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
 
@@ -57,14 +60,13 @@ list(APPEND PPCBED_TEST_ENVIRONMENT "XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/test-cac
 include(CTest)
 
 # The libraries form a line, each linking only those before it (docs/architecture.md):
-# core → controllers → run → render → cli.
+# core → controllers → run → render → study → report → cli.
 add_subdirectory(src)
-add_subdirectory(controllers)
-add_subdirectory(src/run)
-add_subdirectory(render)
-add_subdirectory(src/cli)
-add_subdirectory(bench)
+if(PPCBED_WITH_CLI)
+  add_subdirectory(bench)
+endif()
 add_subdirectory(fuzz)
+include(cmake/install.cmake)
 
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)

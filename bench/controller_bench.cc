@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "mujoco_error.h"
-#include "ppc/ppc_backstepping.h"
-#include "prepared_run.h"
+#include "controllers/ppc/ppc_backstepping.h"
+#include "plant/mujoco_error.h"
+#include "run/prepared_run.h"
 
 namespace {
 

@@ -24,13 +24,13 @@
 #include <string>
 #include <vector>
 
-#include "background_trace_sink.h"
-#include "compile_settings.h"
-#include "output_layout.h"
-#include "ppc/ppc_backstepping.h"
-#include "mujoco_error.h"
-#include "prepared_run.h"
-#include "trace_writer.h"
+#include "controllers/ppc/ppc_backstepping.h"
+#include "math/compile_settings.h"
+#include "plant/mujoco_error.h"
+#include "run/prepared_run.h"
+#include "trace/background_trace_sink.h"
+#include "trace/output_layout.h"
+#include "trace/trace_writer.h"
 
 namespace {
 

@@ -15,8 +15,8 @@
 #include <sstream>
 #include <string>
 
-#include "mujoco_error.h"
-#include "sweep_command.h"
+#include "cli/sweep_command.h"
+#include "plant/mujoco_error.h"
 
 namespace {
 

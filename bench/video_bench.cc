@@ -18,9 +18,9 @@
 #include <thread>
 #include <vector>
 
-#include "mujoco_error.h"
-#include "prepared_run.h"
-#include "run_execution.h"
+#include "plant/mujoco_error.h"
+#include "run/prepared_run.h"
+#include "study/run_execution.h"
 
 namespace {
 

@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <string>
 
-#include "input_error.h"
+#include "base/input_error.h"
 #include "reader_input.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

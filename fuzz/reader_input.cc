@@ -5,10 +5,10 @@
 #include <filesystem>
 #include <fstream>
 
-#include "csv.h"
-#include "input_error.h"
-#include "summary_json.h"
-#include "trace_reader.h"
+#include "base/csv.h"
+#include "base/input_error.h"
+#include "run/summary_json.h"
+#include "trace/trace_reader.h"
 
 namespace ppcbed {
 namespace {

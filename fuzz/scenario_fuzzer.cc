@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <string>
 
-#include "config_error.h"
+#include "base/config_error.h"
 #include "scenario_input.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

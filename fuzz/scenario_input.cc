@@ -2,7 +2,7 @@
 
 #include <vector>
 
-#include "prepared_run.h"
+#include "run/prepared_run.h"
 
 namespace ppcbed {
 namespace {

@@ -1,42 +1,87 @@
-# ppcbed_core, the ground floor: MuJoCo ownership and error routing, the plants, time signals,
-# the controller interface and declared outputs, the sampled and continuous loops, trace and
-# file output, YAML reading. Everything above links it; it links nothing of ppcbed.
-add_library(ppcbed_core
-  actuator_channel.cc
-  background_trace_sink.cc
-  closed_loop_recorder.cc
-  continuous_integrators.cc
-  csv.cc
-  expression.cc
-  straight_line_program.cc
-  child_process.cc
-  compile_settings.cc
-  program_cache.cc
-  program_compiler.cc
-  symbolic_scalar.cc
-  tiered_program.cc
-  mujoco_error.cc
-  mujoco_handles.cc
-  mujoco_plant.cc
-  number_format.cc
-  ode_plant.cc
-  output_file.cc
-  output_layout.cc
-  run_metrics.cc
-  sensor_channel.cc
-  signals.cc
-  simulation.cc
-  trace_reader.cc
-  trace_writer.cc
-  yaml_section.cc
-  yardstick.cc
-)
-target_include_directories(ppcbed_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The library, one floor per layer, each linking only the floors below it (docs/architecture.md;
+# scripts/check-layers.py checks the includes). src/ is the one include root: every include is
+# written from it ("loop/controller.h"), in the tree and in the installed headers.
+set(PPCBED_INCLUDE_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
+
+# Adds a floor of the library: ppcbed_<name>, with the PUBLIC floors below it.
+function(ppcbed_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
+  add_library(ppcbed_${name} ${ARG_SOURCES})
+  add_library(ppcbed::${name} ALIAS ppcbed_${name})
+  target_include_directories(ppcbed_${name} PUBLIC $<BUILD_INTERFACE:${PPCBED_INCLUDE_ROOT}>
+                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/ppcbed>)
+  target_link_libraries(ppcbed_${name} PUBLIC ${ARG_PUBLIC} PRIVATE ${ARG_PRIVATE})
+  target_compile_options(ppcbed_${name} PRIVATE ${PPCBED_WARNINGS})
+  set_target_properties(ppcbed_${name} PROPERTIES EXPORT_NAME ${name})
+  set_property(GLOBAL APPEND PROPERTY PPCBED_LIBRARIES ppcbed_${name})
+endfunction()
+
+# The ground floor: errors, number formats, CSV and output files (base); duals, expressions,
+# regressors and the recorded programs with their compiled-program cache (math); YAML reading
+# (config); the plants, MuJoCo ownership and the integrators (plant); declared outputs and the
+# trace (trace); the controller interface, the sampled and continuous loops, the recorder,
+# metrics, the yardstick and the stressors (loop).
 find_package(Boost 1.74 REQUIRED)
 find_package(SUNDIALS 6 REQUIRED)
 find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)  # SHA-256 of the program cache's keys and objects
-target_link_libraries(ppcbed_core PUBLIC mujoco::mujoco Eigen3::Eigen yaml-cpp PRIVATE OpenSSL::Crypto Boost::headers SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared)
-target_compile_options(ppcbed_core PRIVATE ${PPCBED_WARNINGS})
-# The compiler a TieredProgram compiles with (as C: tiered_program.h), unless settings say.
+ppcbed_library(core
+  SOURCES
+    base/child_process.cc base/csv.cc base/number_format.cc base/output_file.cc
+    math/compile_settings.cc math/expression.cc math/program_cache.cc math/program_compiler.cc
+    math/signals.cc math/straight_line_program.cc math/symbolic_scalar.cc math/tiered_program.cc
+    config/yaml_section.cc
+    plant/continuous_integrators.cc plant/mujoco_error.cc plant/mujoco_handles.cc plant/mujoco_plant.cc
+    plant/ode_plant.cc
+    trace/background_trace_sink.cc trace/output_layout.cc trace/trace_reader.cc trace/trace_writer.cc
+    loop/closed_loop_recorder.cc loop/run_metrics.cc loop/sampled_loop.cc loop/simulation.cc loop/yardstick.cc
+    loop/stressors/actuator_channel.cc loop/stressors/sensor_channel.cc
+  PUBLIC mujoco::mujoco Eigen3::Eigen yaml-cpp
+  PRIVATE OpenSSL::Crypto Boost::headers SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
+          SUNDIALS::sunlinsoldense_shared SUNDIALS::sunmatrixdense_shared ${CMAKE_DL_LIBS})
+# The compiler a TieredProgram compiles with (as C: math/tiered_program.h), unless settings say.
 target_compile_definitions(ppcbed_core PRIVATE PPCBED_C_COMPILER="${CMAKE_CXX_COMPILER}")
-target_link_libraries(ppcbed_core PRIVATE ${CMAKE_DL_LIBS})
+
+# One folder per controller family, one explicit registry.
+ppcbed_library(controllers
+  SOURCES
+    controllers/registry.cc controllers/classic/saturated_pid.cc controllers/funnel/funnel_controller.cc
+    controllers/lowcomplexity/low_complexity_ppc.cc controllers/ppc/backstepping_recursion.cc
+    controllers/ppc/decay_envelope.cc controllers/ppc/ppc_backstepping.cc
+  PUBLIC ppcbed_core)
+
+# Run assembly: scenario → prepared run (model, plant, controller, options), the shared model
+# cache, and a run's folder (resolved scenario, trace, summary).
+ppcbed_library(run
+  SOURCES
+    run/folder_lock.cc run/model_cache.cc run/prepared_run.cc run/run_folder.cc run/scenario.cc
+    run/scenario_reader.cc run/summary_json.cc
+  PUBLIC ppcbed_controllers nlohmann_json::nlohmann_json)
+
+add_subdirectory(render)
+
+# The studies: several runs at once with a video, sweeps, leagues and the paper.
+ppcbed_library(study
+  SOURCES
+    study/run_execution.cc
+    study/sweep/ordered_row_writer.cc study/sweep/sweep_controllers.cc study/sweep/sweep_grid.cc
+    study/sweep/sweep_rows.cc
+    study/league/league_suite.cc study/league/league_table.cc
+    study/paper/paper_ablations.cc study/paper/paper_claims.cc study/paper/paper_runner.cc
+  PUBLIC ppcbed_render)
+
+# The reports of each kind of result: report.html, the run table, heat maps, the paper's figures.
+ppcbed_library(report
+  SOURCES
+    report/html_report.cc report/markdown_html.cc report/paper_figures.cc report/reports.cc
+    report/run_table.cc report/sweep_heat_maps.cc
+  PUBLIC ppcbed_study)
+
+# The whole library, what other projects link: find_package(ppcbed) → ppcbed::ppcbed.
+add_library(ppcbed_library INTERFACE)
+target_link_libraries(ppcbed_library INTERFACE ppcbed_report)
+set_target_properties(ppcbed_library PROPERTIES EXPORT_NAME ppcbed)
+add_library(ppcbed::ppcbed ALIAS ppcbed_library)
+
+if(PPCBED_WITH_CLI)
+  add_subdirectory(cli)
+endif()

@@ -1,14 +1,18 @@
 include(GoogleTest)
 
-# One test executable per source folder, mirroring the layout.
-function(ppcbed_test name)
+# One test executable per layer, linking that layer's library and nothing above it (the
+# folders mirror src/).
+function(ppcbed_test name layer)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE ppcbed_cli ppcbed_fuzz_input GTest::gtest_main nlohmann_json::nlohmann_json)
+  target_link_libraries(${name} PRIVATE ${layer} GTest::gtest_main nlohmann_json::nlohmann_json)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     PPCBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    PPCBED_EXECUTABLE="$<TARGET_FILE:ppcbed>"
     PPCBED_TEST_C_COMPILER="${CMAKE_CXX_COMPILER}")
+  if(TARGET ppcbed)
+    target_compile_definitions(${name} PRIVATE PPCBED_EXECUTABLE="$<TARGET_FILE:ppcbed>")
+    add_dependencies(${name} ppcbed)
+  endif()
   target_compile_options(${name} PRIVATE ${PPCBED_WARNINGS})
   # Each test file is its own program text (its helpers and constants repeat names across
   # files), so tests stay out of a unity build (the Makefile's, for the libraries).
@@ -16,28 +20,40 @@ function(ppcbed_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES ENVIRONMENT "${PPCBED_TEST_ENVIRONMENT}")
 endfunction()
 
-ppcbed_test(core_tests
-  src/mujoco_error_test.cc
-  src/mujoco_plant_test.cc
-  src/pendulum_model_test.cc
-  src/msd_lag_model_test.cc
-  src/msd_friction_model_test.cc
-  src/flexible_joint_model_test.cc
-  src/signals_test.cc
-  src/simulation_test.cc
-  src/yaml_section_test.cc
-  src/continuous_integrators_test.cc
-  src/dual_test.cc
-  src/symbolic_scalar_test.cc
-  src/tiered_program_test.cc
-  src/expression_test.cc
-  src/sensor_channel_test.cc
-  src/actuator_channel_test.cc
-  src/parameter_change_test.cc
-  src/yardstick_test.cc
-  src/background_trace_sink_test.cc
+ppcbed_test(core_tests ppcbed_core
+  math/dual_test.cc
+  math/expression_test.cc
+  math/signals_test.cc
+  math/symbolic_scalar_test.cc
+  math/tiered_program_test.cc
+  config/yaml_section_test.cc
+  plant/continuous_integrators_test.cc
+  plant/flexible_joint_model_test.cc
+  plant/msd_friction_model_test.cc
+  plant/msd_lag_model_test.cc
+  plant/mujoco_error_test.cc
+  plant/mujoco_plant_test.cc
+  plant/parameter_change_test.cc
+  plant/pendulum_model_test.cc
+  trace/background_trace_sink_test.cc
+  loop/simulation_test.cc
+  loop/yardstick_test.cc
+  loop/stressors/actuator_channel_test.cc
+  loop/stressors/sensor_channel_test.cc
 )
-ppcbed_test(run_tests
+ppcbed_test(controllers_tests ppcbed_controllers
+  controllers/saturated_pid_test.cc
+  controllers/low_complexity_ppc_test.cc
+  controllers/funnel_controller_test.cc
+  controllers/funnel_math_test.cc
+  controllers/backstepping_recursion_test.cc
+  controllers/decay_envelope_test.cc
+  controllers/ppc_backstepping_test.cc
+  controllers/gamma_product_test.cc
+  controllers/lyapunov_identity_test.cc
+  controllers/theorem1_test.cc
+)
+ppcbed_test(run_tests ppcbed_run
   run/scenario_test.cc
   run/scenario_fields_test.cc
   run/scenario_fuzz_regressions_test.cc
@@ -52,44 +68,50 @@ ppcbed_test(run_tests
   run/stressor_runs_test.cc
   run/flexible_joint_scenarios_test.cc
   run/spec_runs_test.cc
+  run/sampled_loop_test.cc
+  run/scenario_in_code_test.cc
+  run/funnel_runs_test.cc
+  run/low_complexity_ppc_runs_test.cc
+  run/saturated_pid_runs_test.cc
 )
-ppcbed_test(controllers_tests
-  controllers/saturated_pid_test.cc
-  controllers/low_complexity_ppc_test.cc
-  controllers/funnel_controller_test.cc
-  controllers/funnel_math_test.cc
-  controllers/backstepping_recursion_test.cc
-  controllers/decay_envelope_test.cc
-  controllers/ppc_backstepping_test.cc
-  controllers/gamma_product_test.cc
-  controllers/lyapunov_identity_test.cc
-  controllers/theorem1_test.cc
-)
-ppcbed_test(render_tests
+target_link_libraries(run_tests PRIVATE ppcbed_fuzz_input)
+ppcbed_test(render_tests ppcbed_render
   render/scene_view_test.cc
   render/envelope_plots_test.cc
 )
-ppcbed_test(cli_tests
-  cli/bad_input_corpus_test.cc
-  cli/adversarial_pass3_test.cc
-  cli/ppcbed_cli_test.cc
-  cli/figure_test.cc
-  cli/report_test.cc
-  cli/run_failures_test.cc
-  cli/sweep_test.cc
-  cli/league_test.cc
-)
+if(PPCBED_WITH_CLI)
+  ppcbed_test(cli_tests ppcbed_cli
+    cli/bad_input_corpus_test.cc
+    cli/adversarial_pass3_test.cc
+    cli/ppcbed_cli_test.cc
+    cli/figure_test.cc
+    cli/report_test.cc
+    cli/run_failures_test.cc
+    cli/sweep_test.cc
+    cli/league_test.cc
+  )
+  target_include_directories(cli_tests SYSTEM PRIVATE ${OPENCV_INCLUDE_DIR})
+  target_link_libraries(cli_tests PRIVATE PkgConfig::PANGOCAIRO)  # png_pixels.h
+endif()
 # The tests that decode MP4 files, the only ones that link OpenCV's videoio (and its 240
 # libraries, 0.27 s of loading per test process; render/video_encoder.h).
-ppcbed_test(video_tests
-  render/mp4_writer_test.cc
-  render/video_recorder_test.cc
-  cli/video_cli_test.cc
-)
-add_dependencies(cli_tests ppcbed)
-add_dependencies(video_tests ppcbed)
-add_dependencies(run_tests ppcbed)
-target_include_directories(cli_tests SYSTEM PRIVATE ${OPENCV_INCLUDE_DIR} ${PROJECT_SOURCE_DIR}/src/cli)
-target_link_libraries(cli_tests PRIVATE PkgConfig::PANGOCAIRO)  # png_pixels.h
-target_include_directories(video_tests SYSTEM PRIVATE ${OPENCV_INCLUDE_DIR} ${PROJECT_SOURCE_DIR}/src/cli)
-target_link_libraries(video_tests PRIVATE ${OPENCV_videoio_LIBRARY})
+if(PPCBED_WITH_CLI AND PPCBED_WITH_VIDEO)
+  ppcbed_test(video_tests ppcbed_cli
+    render/mp4_writer_test.cc
+    render/video_recorder_test.cc
+    cli/video_cli_test.cc
+  )
+  target_include_directories(video_tests SYSTEM PRIVATE ${OPENCV_INCLUDE_DIR})
+  target_link_libraries(video_tests PRIVATE ${OPENCV_videoio_LIBRARY})
+endif()
+
+# The include graph: no file of src/ includes one of a layer above it.
+add_test(NAME layers_in_a_line COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check-layers.py ${PROJECT_SOURCE_DIR}/src)
+
+# The installed package: `cmake --install` into a fresh prefix, then examples/consumer built
+# against it alone. Not in the sanitizer configuration: an instrumented library needs the
+# sanitizer runtime in whatever links it, which a plain consumer does not have.
+if(NOT PPCBED_SANITIZE)
+  add_test(NAME installed_package_consumer
+           COMMAND ${PROJECT_SOURCE_DIR}/tests/consumer_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+endif()

@@ -18,9 +18,9 @@
 #include <thread>
 #include <vector>
 
-#include "compile_settings.h"
-#include "mujoco_error.h"
-#include "signals.h"
+#include "math/compile_settings.h"
+#include "math/signals.h"
+#include "plant/mujoco_error.h"
 
 namespace ppcbed::testing {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "trace_sink.h"
+#include "trace/trace_sink.h"
 
 namespace ppcbed::testing {
 

@@ -5,10 +5,10 @@
 
 #include <iostream>
 
-#include "compile_settings.h"
-#include "number_format.h"
-#include "program_cache.h"
-#include "subcommands.h"
+#include "base/number_format.h"
+#include "cli/subcommands.h"
+#include "math/compile_settings.h"
+#include "math/program_cache.h"
 
 namespace ppcbed {
 namespace {

@@ -1,4 +1,4 @@
-#include "cli_app.h"
+#include "cli/cli_app.h"
 
 #include <CLI/CLI.hpp>
 #include <fcntl.h>
@@ -10,13 +10,13 @@
 #include <string>
 #include <vector>
 
-#include "compile_settings.h"
-#include "exit_codes.h"
-#include "input_error.h"
-#include "mujoco_error.h"
-#include "stop_signal.h"
-#include "subcommands.h"
-#include "yaml_section.h"  // NearestWord
+#include "base/input_error.h"
+#include "cli/exit_codes.h"
+#include "cli/stop_signal.h"
+#include "cli/subcommands.h"
+#include "config/yaml_section.h"  // NearestWord
+#include "math/compile_settings.h"
+#include "plant/mujoco_error.h"
 
 namespace ppcbed {
 namespace {

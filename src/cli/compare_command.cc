@@ -1,4 +1,4 @@
-#include "compare_command.h"
+#include "cli/compare_command.h"
 
 #include <filesystem>
 #include <iostream>
@@ -7,18 +7,18 @@
 
 #include <CLI/CLI.hpp>
 
-#include "config_error.h"
-#include "exit_codes.h"
-#include "output_file.h"
-#include "reports.h"
-#include "run_execution.h"
-#include "stop_signal.h"
-#include "subcommands.h"
-#include "table_command.h"
-#include "side_by_side.h"
-#include "summary_json.h"
-#include "trace_plot.h"
-#include "trace_reader.h"
+#include "base/config_error.h"
+#include "base/output_file.h"
+#include "cli/exit_codes.h"
+#include "cli/stop_signal.h"
+#include "cli/subcommands.h"
+#include "render/side_by_side.h"
+#include "render/trace_plot.h"
+#include "report/reports.h"
+#include "report/run_table.h"
+#include "run/summary_json.h"
+#include "study/run_execution.h"
+#include "trace/trace_reader.h"
 
 namespace ppcbed {
 namespace fs = std::filesystem;

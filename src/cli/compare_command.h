@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "video_flags.h"
+#include "cli/video_flags.h"
 
 namespace ppcbed {
 

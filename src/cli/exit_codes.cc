@@ -1,11 +1,7 @@
-#include "exit_codes.h"
+#include "cli/exit_codes.h"
 
 #include <iostream>
 
-#include "input_error.h"
-#include "io_error.h"
-#include "mujoco_error.h"
-#include "render_error.h"
 
 namespace ppcbed {
 
@@ -20,21 +16,22 @@ int ExitCodeFor(RunStatus status) {
   return kExitInternal;
 }
 
+int ExitCodeFor(Error::Kind kind) {
+  switch (kind) {
+    case Error::Kind::kInput:
+    case Error::Kind::kModel:
+    case Error::Kind::kRender: return kExitBadInput;
+    case Error::Kind::kIo: return kExitIoFailure;
+  }
+  return kExitInternal;
+}
+
 int ExitCodeOf(const std::function<int()>& command) {
   try {
     return command();
-  } catch (const InputError& error) {  // ConfigError too
-    std::cerr << "ppcbed: " << error.what() << "\n";
-    return kExitBadInput;
-  } catch (const MujocoError& error) {
-    std::cerr << "ppcbed: " << error.what() << "\n";
-    return kExitBadInput;
-  } catch (const RenderError& error) {
-    std::cerr << "ppcbed: video: " << error.what() << "\n";
-    return kExitBadInput;
-  } catch (const IoError& error) {
-    std::cerr << "ppcbed: " << error.what() << "\n";
-    return kExitIoFailure;
+  } catch (const Error& error) {
+    std::cerr << "ppcbed: " << (error.kind() == Error::Kind::kRender ? "video: " : "") << error.what() << "\n";
+    return ExitCodeFor(error.kind());
   } catch (const std::exception& error) {
     std::cerr << "ppcbed: internal error: " << error.what() << "\n";
     return kExitInternal;

@@ -6,7 +6,8 @@
 
 #include <functional>
 
-#include "run_metrics.h"
+#include "base/error.h"
+#include "loop/run_metrics.h"
 
 namespace ppcbed {
 
@@ -23,6 +24,9 @@ enum ExitCode : int {
 
 // 0 ok, 3 violated, 4 diverged, 6 unbounded, 130 interrupted.
 int ExitCodeFor(RunStatus status);
+
+// 2 for what the user gave (input, model, a video that cannot be made), 5 for a failed write.
+int ExitCodeFor(Error::Kind kind);
 
 // Runs `command`, printing an exception's message on stderr and returning its exit code.
 int ExitCodeOf(const std::function<int()>& command);

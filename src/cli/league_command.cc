@@ -1,4 +1,4 @@
-#include "league_command.h"
+#include "cli/league_command.h"
 
 #include <CLI/CLI.hpp>
 
@@ -6,21 +6,21 @@
 #include <iostream>
 #include <memory>
 
-#include "config_error.h"
-#include "csv.h"
-#include "input_error.h"
-#include "league_suite.h"
-#include "mujoco_error.h"
-#include "league_table.h"
-#include "reports.h"
-#include "output_file.h"
-#include "run_folder.h"
-#include "stop_signal.h"
-#include "subcommands.h"
-#include "summary_json.h"
-#include "sweep_command.h"
-#include "sweep_grid.h"
-#include "sweep_merge_command.h"
+#include "base/config_error.h"
+#include "base/csv.h"
+#include "base/input_error.h"
+#include "base/output_file.h"
+#include "cli/stop_signal.h"
+#include "cli/subcommands.h"
+#include "cli/sweep_command.h"
+#include "cli/sweep_merge_command.h"
+#include "plant/mujoco_error.h"
+#include "report/reports.h"
+#include "run/run_folder.h"
+#include "run/summary_json.h"
+#include "study/league/league_suite.h"
+#include "study/league/league_table.h"
+#include "study/sweep/sweep_grid.h"
 
 namespace ppcbed {
 namespace fs = std::filesystem;

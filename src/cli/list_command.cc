@@ -5,8 +5,8 @@
 #include <iostream>
 #include <set>
 
-#include "registry.h"
-#include "subcommands.h"
+#include "cli/subcommands.h"
+#include "controllers/registry.h"
 
 namespace ppcbed {
 namespace fs = std::filesystem;

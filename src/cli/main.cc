@@ -1,3 +1,3 @@
-#include "cli_app.h"
+#include "cli/cli_app.h"
 
 int main(int argc, char** argv) { return ppcbed::RunCli(argc, argv); }

@@ -1,4 +1,4 @@
-#include "paper_command.h"
+#include "cli/paper_command.h"
 
 #include <CLI/CLI.hpp>
 
@@ -8,20 +8,20 @@
 #include <iostream>
 #include <memory>
 
-#include "input_error.h"
-#include "number_format.h"
-#include "output_file.h"
-#include "paper_ablations.h"
-#include "paper_claims.h"
-#include "paper_figures.h"
-#include "paper_numbers.h"
-#include "paper_runner.h"
-#include "reports.h"
-#include "run_folder.h"
-#include "stop_signal.h"
-#include "subcommands.h"
-#include "summary_json.h"
-#include "trace_reader.h"
+#include "base/input_error.h"
+#include "base/number_format.h"
+#include "base/output_file.h"
+#include "cli/stop_signal.h"
+#include "cli/subcommands.h"
+#include "report/paper_figures.h"
+#include "report/reports.h"
+#include "run/run_folder.h"
+#include "run/summary_json.h"
+#include "study/paper/paper_ablations.h"
+#include "study/paper/paper_claims.h"
+#include "study/paper/paper_numbers.h"
+#include "study/paper/paper_runner.h"
+#include "trace/trace_reader.h"
 
 namespace ppcbed {
 namespace fs = std::filesystem;

@@ -6,17 +6,9 @@
 // under <out>/runs/<id>/.
 #pragma once
 
-#include <atomic>
-#include <string>
+#include "study/paper/paper_options.h"
 
 namespace ppcbed {
-
-struct PaperOptions {
-  std::string scenario_dir;  // holds e1_*.yaml … e4_*.yaml
-  std::string out_dir = "runs/paper";
-  bool force = false;
-  const std::atomic<bool>* stop = nullptr;  // set (signal) to stop after the current run's files
-};
 
 // Returns the process exit code: 0 when every run completed, whatever its status; 130 when
 // stopped (the runs so far are kept under runs/, no paper.md or paper.json is written).

@@ -6,9 +6,9 @@
 #include <iostream>
 #include <memory>
 
-#include "input_error.h"
-#include "subcommands.h"
-#include "trace_plot.h"
+#include "base/input_error.h"
+#include "cli/subcommands.h"
+#include "render/trace_plot.h"
 
 namespace ppcbed {
 

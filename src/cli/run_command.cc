@@ -5,13 +5,13 @@
 #include <iostream>
 #include <memory>
 
-#include "exit_codes.h"
-#include "reports.h"
-#include "run_execution.h"
-#include "stop_signal.h"
-#include "subcommands.h"
-#include "trace_plot.h"
-#include "video_flags.h"
+#include "cli/exit_codes.h"
+#include "cli/stop_signal.h"
+#include "cli/subcommands.h"
+#include "cli/video_flags.h"
+#include "render/trace_plot.h"
+#include "report/reports.h"
+#include "study/run_execution.h"
 
 namespace ppcbed {
 namespace fs = std::filesystem;

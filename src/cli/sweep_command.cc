@@ -1,4 +1,4 @@
-#include "sweep_command.h"
+#include "cli/sweep_command.h"
 
 #include <CLI/CLI.hpp>
 
@@ -17,23 +17,23 @@
 #include <string_view>
 #include <thread>
 
-#include "config_error.h"
-#include "folder_lock.h"
-#include "io_error.h"
-#include "mujoco_error.h"
-#include "number_format.h"
-#include "ordered_row_writer.h"
-#include "output_file.h"
-#include "prepared_run.h"
-#include "progress_bar.h"
-#include "run_folder.h"
-#include "stop_signal.h"
-#include "subcommands.h"
-#include "summary_json.h"
-#include "sweep_controllers.h"
-#include "reports.h"
-#include "sweep_heat_maps.h"
-#include "sweep_rows.h"
+#include "base/config_error.h"
+#include "base/io_error.h"
+#include "base/number_format.h"
+#include "base/output_file.h"
+#include "cli/progress_bar.h"
+#include "cli/stop_signal.h"
+#include "cli/subcommands.h"
+#include "plant/mujoco_error.h"
+#include "report/reports.h"
+#include "report/sweep_heat_maps.h"
+#include "run/folder_lock.h"
+#include "run/prepared_run.h"
+#include "run/run_folder.h"
+#include "run/summary_json.h"
+#include "study/sweep/ordered_row_writer.h"
+#include "study/sweep/sweep_controllers.h"
+#include "study/sweep/sweep_rows.h"
 
 namespace ppcbed {
 namespace fs = std::filesystem;

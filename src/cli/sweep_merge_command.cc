@@ -1,4 +1,4 @@
-#include "sweep_merge_command.h"
+#include "cli/sweep_merge_command.h"
 
 #include <CLI/CLI.hpp>
 
@@ -8,13 +8,13 @@
 #include <memory>
 #include <set>
 
-#include "input_error.h"
-#include "output_file.h"
-#include "run_folder.h"
-#include "subcommands.h"
-#include "summary_json.h"
-#include "sweep_heat_maps.h"
-#include "sweep_rows.h"
+#include "base/input_error.h"
+#include "base/output_file.h"
+#include "cli/subcommands.h"
+#include "report/sweep_heat_maps.h"
+#include "run/run_folder.h"
+#include "run/summary_json.h"
+#include "study/sweep/sweep_rows.h"
 
 namespace ppcbed {
 namespace fs = std::filesystem;

@@ -1,13 +1,13 @@
-#include "video_flags.h"
+#include "cli/video_flags.h"
 
 #include <CLI/CLI.hpp>
 
 #include <memory>
 #include <regex>
 
-#include "config_error.h"
-#include "progress_bar.h"
-#include "scenario_checks.h"
+#include "base/config_error.h"
+#include "cli/progress_bar.h"
+#include "run/scenario_checks.h"
 
 namespace ppcbed {
 

@@ -1,4 +1,4 @@
-#include "folder_lock.h"
+#include "run/folder_lock.h"
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -10,8 +10,8 @@
 #include <map>
 #include <mutex>
 
-#include "input_error.h"
-#include "io_error.h"
+#include "base/input_error.h"
+#include "base/io_error.h"
 
 namespace ppcbed {
 

@@ -1,7 +1,7 @@
-#include "model_cache.h"
+#include "run/model_cache.h"
 
-#include "config_error.h"
-#include "mujoco_handles.h"
+#include "base/config_error.h"
+#include "plant/mujoco_handles.h"
 
 namespace ppcbed {
 

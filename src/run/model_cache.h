@@ -9,7 +9,7 @@
 
 #include <mujoco/mujoco.h>
 
-#include "scenario.h"
+#include "run/scenario.h"
 
 namespace ppcbed {
 

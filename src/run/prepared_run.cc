@@ -1,14 +1,14 @@
-#include "prepared_run.h"
+#include "run/prepared_run.h"
 
 #include <mujoco/mujoco.h>
 
 #include <cmath>
 
-#include "closed_loop_recorder.h"
-#include "config_error.h"
-#include "ode_plant.h"
-#include "mujoco_error.h"
-#include "registry.h"
+#include "base/config_error.h"
+#include "controllers/registry.h"
+#include "loop/closed_loop_recorder.h"
+#include "plant/mujoco_error.h"
+#include "plant/ode_plant.h"
 
 namespace ppcbed {
 namespace {
@@ -172,11 +172,14 @@ std::unique_ptr<Controller> MakeScenarioController(YamlSection& root, int plant_
   return controller;
 }
 
-PreparedRun PrepareRun(const std::string& scenario_file, const std::vector<std::string>& overrides,
-                       ModelCache* cache) {
+namespace {
+
+// A scenario document prepared: with `controller`, that controller is run and the document
+// has no `controller:` section; otherwise the section builds it.
+PreparedRun PrepareDocument(const ScenarioDocument& doc, const std::string& scenario_file, ModelCache* cache,
+                            std::unique_ptr<Controller> controller) {
   PreparedRun run;
   run.scenario_file = scenario_file;
-  ScenarioDocument doc = LoadScenarioDocument(scenario_file, overrides);
   YamlSection root(doc.root, doc.origin, "");
   run.scenario = ParseScenario(root);
   const Scenario& s = run.scenario;
@@ -184,7 +187,13 @@ PreparedRun PrepareRun(const std::string& scenario_file, const std::vector<std::
   RequireStatesExist(s, run.plant->order(), root);
   RequireStressorsFit(s, *run.plant, control_period, root);
 
-  run.controller = MakeScenarioController(root, run.plant->order());
+  if (controller) {
+    root.RejectUnknownKeys();
+    run.controller = std::move(controller);
+    root.Resolved()["controller"]["name"] = run.controller->name();
+  } else {
+    run.controller = MakeScenarioController(root, run.plant->order());
+  }
   run.controller_name = run.controller->name();
   RequireInputLimitIfModelled(*run.controller, *run.plant, s, root);
   RequireBoundedWork(s, control_period, TraceLayout(run.plant->order(), *run.controller, s.sensors.Active()).size(), root);
@@ -205,6 +214,34 @@ PreparedRun PrepareRun(const std::string& scenario_file, const std::vector<std::
           << YAML::Newline << root.Resolved();
   run.resolved_yaml = std::string(emitter.c_str()) + "\n";
   return run;
+}
+
+// The document a file holding `scenario` (and `controller`, unless null) would be.
+ScenarioDocument DocumentOf(const Scenario& scenario, const YAML::Node* controller, const std::string& label) {
+  ScenarioDocument doc;
+  doc.origin = std::make_shared<YamlOrigin>();
+  doc.origin->file = label;
+  doc.root = ScenarioYaml(scenario);
+  if (controller != nullptr) doc.root["controller"] = YAML::Clone(*controller);
+  return doc;
+}
+
+}  // namespace
+
+PreparedRun PrepareRun(const std::string& scenario_file, const std::vector<std::string>& overrides,
+                       ModelCache* cache) {
+  return PrepareDocument(LoadScenarioDocument(scenario_file, overrides), scenario_file, cache, nullptr);
+}
+
+PreparedRun PrepareRun(const Scenario& scenario, const YAML::Node& controller, const std::string& label,
+                       ModelCache* cache) {
+  return PrepareDocument(DocumentOf(scenario, &controller, label), label, cache, nullptr);
+}
+
+PreparedRun PrepareRun(const Scenario& scenario, std::unique_ptr<Controller> controller, const std::string& label,
+                       ModelCache* cache) {
+  if (!controller) throw std::invalid_argument("PrepareRun: no controller given");
+  return PrepareDocument(DocumentOf(scenario, nullptr, label), label, cache, std::move(controller));
 }
 
 RunMetrics SimulatePrepared(PreparedRun& run, TraceSink* trace, const std::atomic<bool>* stop) {

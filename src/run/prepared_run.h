@@ -7,12 +7,12 @@
 #include <string>
 #include <vector>
 
-#include "controller.h"
-#include "model_cache.h"
-#include "mujoco_handles.h"
-#include "mujoco_plant.h"
-#include "scenario.h"
-#include "simulation.h"
+#include "loop/controller.h"
+#include "loop/simulation.h"
+#include "plant/mujoco_handles.h"
+#include "plant/mujoco_plant.h"
+#include "run/model_cache.h"
+#include "run/scenario.h"
 
 namespace ppcbed {
 
@@ -32,6 +32,18 @@ struct PreparedRun {
 // With a `cache`, runs of the same model and physics share one compiled mjModel.
 PreparedRun PrepareRun(const std::string& scenario_file, const std::vector<std::string>& overrides,
                        ModelCache* cache = nullptr);
+
+// A scenario built in code, with the `controller:` section as a file would give it (e.g.
+// {name: sappc, delta: 3}): prepared exactly as a file holding both (ScenarioYaml), with the
+// same checks; errors name `label` and the key (there are no lines). A relative model path is
+// taken from the working folder.
+PreparedRun PrepareRun(const Scenario& scenario, const YAML::Node& controller,
+                       const std::string& label = "scenario built in code", ModelCache* cache = nullptr);
+
+// The same with a controller built in code (from its typed parameters, or the caller's own
+// Controller); the resolved scenario names it as `controller.name`.
+PreparedRun PrepareRun(const Scenario& scenario, std::unique_ptr<Controller> controller,
+                       const std::string& label = "scenario built in code", ModelCache* cache = nullptr);
 
 // The `controller:` section of `root` built for a plant of order `plant_order`, then every key
 // of the scenario checked as used. Throws ConfigError.

@@ -1,12 +1,12 @@
-#include "run_folder.h"
+#include "run/run_folder.h"
 
 #include <chrono>
 #include <filesystem>
 
-#include "folder_lock.h"
-#include "input_error.h"
-#include "io_error.h"
-#include "output_file.h"
+#include "base/input_error.h"
+#include "base/io_error.h"
+#include "base/output_file.h"
+#include "run/folder_lock.h"
 
 namespace ppcbed {
 namespace fs = std::filesystem;

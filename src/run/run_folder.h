@@ -8,11 +8,11 @@
 #include <string>
 #include <vector>
 
-#include "background_trace_sink.h"
-#include "prepared_run.h"
-#include "run_metrics.h"
-#include "summary_json.h"
-#include "trace_writer.h"
+#include "loop/run_metrics.h"
+#include "run/prepared_run.h"
+#include "run/summary_json.h"
+#include "trace/background_trace_sink.h"
+#include "trace/trace_writer.h"
 
 namespace ppcbed {
 

@@ -1,8 +1,9 @@
-#include "scenario.h"
+#include "run/scenario.h"
 
-#include "scenario_checker.h"
-#include "scenario_fields.h"
-#include "scenario_reader.h"
+#include "run/scenario_checker.h"
+#include "run/scenario_fields.h"
+#include "run/scenario_reader.h"
+#include "run/scenario_writer.h"
 
 #include <cmath>
 #include <filesystem>
@@ -132,6 +133,13 @@ Scenario ParseScenario(YamlSection& root) {
   VisitScenarioFields(reader, s);
   // `controller:` is read by the controller registry; the caller rejects unknown keys.
   return s;
+}
+
+YAML::Node ScenarioYaml(const Scenario& scenario) {
+  YAML::Node root(YAML::NodeType::Map);
+  ScenarioWriter writer(root);
+  VisitScenarioFields(writer, scenario);
+  return root;
 }
 
 }  // namespace ppcbed

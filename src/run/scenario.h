@@ -14,14 +14,14 @@
 #include <string>
 #include <vector>
 
-#include "actuator_channel.h"
-#include "mujoco_plant.h"
-#include "parameter_change.h"
-#include "performance_spec.h"
-#include "sensor_channel.h"
-#include "ode_plant.h"
-#include "signals.h"
-#include "yaml_section.h"
+#include "config/yaml_section.h"
+#include "loop/performance_spec.h"
+#include "loop/stressors/actuator_channel.h"
+#include "loop/stressors/sensor_channel.h"
+#include "math/signals.h"
+#include "plant/mujoco_plant.h"
+#include "plant/ode_plant.h"
+#include "plant/parameter_change.h"
 
 namespace ppcbed {
 
@@ -110,6 +110,10 @@ ScenarioDocument ScenarioDocumentFromText(const std::string& text, const std::st
 // Applies one "dotted.key=value" override to `doc` (from --set; one written "--grid key=value"
 // came from a sweep axis, and errors about it name --grid). Throws ConfigError for bad syntax.
 void ApplyOverride(ScenarioDocument* doc, const std::string& assignment);
+
+// The scenario as a file would hold it, every field of scenario_fields.h written (a section the
+// engine does not read is left out). Reading it back gives the same Scenario.
+YAML::Node ScenarioYaml(const Scenario& scenario);
 
 // Reads every section but `controller:`, validates, and resolves the model path. `root`
 // records the resolved values; the caller reads `controller:` and then calls

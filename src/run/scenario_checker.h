@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "config_error.h"
+#include "base/config_error.h"
 
 namespace ppcbed {
 

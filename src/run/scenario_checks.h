@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "number_format.h"
-#include "regressor.h"
+#include "base/number_format.h"
+#include "math/regressor.h"
 
 namespace ppcbed::check {
 

@@ -24,8 +24,8 @@
 #include <string>
 #include <vector>
 
-#include "scenario.h"
-#include "scenario_checks.h"
+#include "run/scenario.h"
+#include "run/scenario_checks.h"
 
 namespace ppcbed {
 

@@ -1,4 +1,4 @@
-#include "scenario_reader.h"
+#include "run/scenario_reader.h"
 
 #include <filesystem>
 

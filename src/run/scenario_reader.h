@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "yaml_section.h"
+#include "config/yaml_section.h"
 
 namespace ppcbed {
 

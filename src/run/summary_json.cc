@@ -1,9 +1,9 @@
-#include "summary_json.h"
+#include "run/summary_json.h"
 
 #include <cmath>
 #include <fstream>
 
-#include "input_error.h"
+#include "base/input_error.h"
 
 namespace ppcbed {
 
@@ -66,6 +66,7 @@ std::string SummaryJson(const PreparedRun& run, const RunMetrics& m, double wall
   j["end_time"] = m.end_time;
   j["control_period"] = run.options.control_period;
   j["control_updates"] = m.control_updates;
+  if (m.outside_commands > 0) j["outside_commands"] = m.outside_commands;  // a stepped episode driven from outside
   j["failure"] = m.failure_time ? Json{{"time", *m.failure_time}, {"signal", m.failure_signal},
                                        {"value", JsonNumber(m.failure_value)}}
                                 : Json(nullptr);

@@ -5,8 +5,8 @@
 
 #include <string>
 
-#include "prepared_run.h"
-#include "run_metrics.h"
+#include "loop/run_metrics.h"
+#include "run/prepared_run.h"
 
 namespace ppcbed {
 

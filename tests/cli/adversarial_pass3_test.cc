@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
+#include "base/input_error.h"
 #include "corpus_runner.h"
-#include "input_error.h"
-#include "paper_runner.h"
+#include "study/paper/paper_runner.h"
 
 namespace ppcbed {
 namespace {

@@ -7,8 +7,8 @@
 #include <regex>
 #include <string>
 
+#include "render/trace_plot.h"
 #include "test_support.h"
-#include "trace_plot.h"
 
 namespace {
 

@@ -7,10 +7,10 @@
 #include <filesystem>
 #include <fstream>
 
-#include "config_error.h"
-#include "csv.h"
-#include "league_command.h"
-#include "league_table.h"
+#include "base/config_error.h"
+#include "base/csv.h"
+#include "cli/league_command.h"
+#include "study/league/league_table.h"
 #include "test_support.h"
 
 namespace ppcbed {

@@ -7,8 +7,8 @@
 #include <fstream>
 
 #include "browser_check.h"
+#include "render/trace_plot.h"
 #include "test_support.h"
-#include "trace_plot.h"
 
 namespace {
 
@@ -250,7 +250,7 @@ TEST(PpcbedCliTest, ListNamesControllersModelsAndScenarios) {
 
 #include "png_pixels.h"
 
-#include "trace_plot.h"
+#include "render/trace_plot.h"
 
 namespace {
 

@@ -8,14 +8,14 @@
 #include <set>
 #include <sstream>
 
-#include "config_error.h"
-#include "sweep_command.h"
-#include "sweep_merge_command.h"
-#include "sweep_grid.h"
-#include "csv.h"
-#include "heat_map.h"
-#include "input_error.h"
+#include "base/config_error.h"
+#include "base/csv.h"
+#include "base/input_error.h"
+#include "cli/sweep_command.h"
+#include "cli/sweep_merge_command.h"
 #include "png_pixels.h"
+#include "render/heat_map.h"
+#include "study/sweep/sweep_grid.h"
 #include "test_support.h"
 
 namespace ppcbed {

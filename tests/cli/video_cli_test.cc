@@ -7,8 +7,8 @@
 
 #include <filesystem>
 
-#include "cli_app.h"
-#include "osmesa_context.h"
+#include "cli/cli_app.h"
+#include "render/osmesa_context.h"
 #include "test_support.h"
 
 namespace ppcbed {

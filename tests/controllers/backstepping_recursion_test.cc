@@ -1,4 +1,4 @@
-#include "ppc/backstepping_recursion.h"
+#include "controllers/ppc/backstepping_recursion.h"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 #include <limits>
 #include <random>
 
-#include "ppc/funnel_math.h"
+#include "controllers/ppc/funnel_math.h"
 #include "test_support.h"
 
 namespace ppcbed::ppc {

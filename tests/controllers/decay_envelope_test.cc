@@ -1,4 +1,4 @@
-#include "ppc/decay_envelope.h"
+#include "controllers/ppc/decay_envelope.h"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include <random>
 #include <string>
 
-#include "ppc/funnel_math.h"
+#include "controllers/ppc/funnel_math.h"
 #include "test_support.h"
 
 namespace ppcbed::ppc {

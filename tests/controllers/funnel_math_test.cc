@@ -1,5 +1,5 @@
 // The properties the paper states for its transformation functions and decay-rate laws.
-#include "ppc/funnel_math.h"
+#include "controllers/ppc/funnel_math.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "ppc/gamma_product.h"
+#include "controllers/ppc/gamma_product.h"
 
 #include <gtest/gtest.h>
 

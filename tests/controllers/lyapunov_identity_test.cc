@@ -22,10 +22,10 @@
 #include <functional>
 #include <random>
 
-#include "ppc/backstepping_recursion.h"
-#include "ppc/decay_envelope.h"
-#include "ppc/funnel_math.h"
-#include "ppc/ppc_backstepping.h"
+#include "controllers/ppc/backstepping_recursion.h"
+#include "controllers/ppc/decay_envelope.h"
+#include "controllers/ppc/funnel_math.h"
+#include "controllers/ppc/ppc_backstepping.h"
 #include "test_support.h"
 
 namespace ppcbed::ppc {

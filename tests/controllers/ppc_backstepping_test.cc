@@ -1,13 +1,13 @@
-#include "ppc/ppc_backstepping.h"
+#include "controllers/ppc/ppc_backstepping.h"
 
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
 #include <random>
 
-#include "config_error.h"
-#include "ppc/funnel_math.h"
-#include "simulation.h"
+#include "base/config_error.h"
+#include "controllers/ppc/funnel_math.h"
+#include "loop/simulation.h"
 #include "test_support.h"
 
 namespace ppcbed::ppc {

@@ -4,9 +4,9 @@
 // 0.1 ms, close to the continuous-time setting of the theorem.
 #include <gtest/gtest.h>
 
-#include "ode_plant.h"
-#include "ppc/ppc_backstepping.h"
-#include "simulation.h"
+#include "controllers/ppc/ppc_backstepping.h"
+#include "loop/simulation.h"
+#include "plant/ode_plant.h"
 #include "trace_capture.h"
 
 namespace ppcbed::ppc {

@@ -1,13 +1,13 @@
 // The video's live plots, checked on the pixels: the funnel ±P and the error e are where
 // their values put them, nothing is drawn past the cursor, and P = ∞ is clipped to the axis.
-#include "envelope_plots.h"
+#include "render/envelope_plots.h"
 
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 
 #include <cmath>
 
-#include "plot_colours.h"
+#include "render/plot_colours.h"
 
 namespace ppcbed {
 namespace {

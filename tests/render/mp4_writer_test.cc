@@ -1,6 +1,6 @@
 // The MP4 decodes back (OpenCV) to the frames, size and duration written; the codec is
 // H.264 with 4:2:0 chroma; the file takes its name only when finished.
-#include "mp4_writer.h"
+#include "render/mp4_writer.h"
 
 #include <gtest/gtest.h>
 #include <opencv2/imgproc.hpp>
@@ -8,7 +8,7 @@
 
 #include <filesystem>
 
-#include "render_error.h"
+#include "render/render_error.h"
 #include "test_support.h"
 
 namespace ppcbed {

@@ -1,12 +1,12 @@
 // The 3D scene drawn off-screen: the mass appears where x1 puts it, the reference marker
 // where y_d says, both checked on the pixels against MuJoCo's own camera projection.
-#include "scene_view.h"
+#include "render/scene_view.h"
 
 #include <opencv2/core.hpp>
 
-#include "mujoco_handles.h"
-#include "osmesa_context.h"
-#include "render_error.h"
+#include "plant/mujoco_handles.h"
+#include "render/osmesa_context.h"
+#include "render/render_error.h"
 #include "test_support.h"
 
 namespace ppcbed {

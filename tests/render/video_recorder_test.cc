@@ -1,7 +1,7 @@
 // The recorder draws frame i from the trace rows up to t_i = i/fps, however fast the rows
 // arrive: a feed filled before recording and one filled slowly while recording give the same
 // bytes. Frames stop where the run ended (plus the one-second hold).
-#include "video_recorder.h"
+#include "render/video_recorder.h"
 
 #include <gtest/gtest.h>
 #include <opencv2/videoio.hpp>
@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <thread>
 
-#include "mujoco_handles.h"
+#include "plant/mujoco_handles.h"
 #include "test_support.h"
 
 namespace ppcbed {

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "prepared_run.h"
+#include "run/prepared_run.h"
 #include "trace_capture.h"
 
 namespace ppcbed::testing {

@@ -11,9 +11,9 @@
 
 #include <algorithm>
 
-#include "prepared_run.h"
-#include "test_support.h"
 #include "captured_run.h"
+#include "run/prepared_run.h"
+#include "test_support.h"
 
 namespace ppcbed {
 namespace {

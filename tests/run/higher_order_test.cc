@@ -7,9 +7,9 @@
 
 #include <cmath>
 
-#include "prepared_run.h"
-#include "test_support.h"
 #include "captured_run.h"
+#include "run/prepared_run.h"
+#include "test_support.h"
 
 namespace ppcbed {
 namespace {

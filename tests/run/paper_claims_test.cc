@@ -2,7 +2,7 @@
 // (docs/reproduction.md gives the numbers). E3/E4 claims: paper_msd_test.cc.
 #include <gtest/gtest.h>
 
-#include "prepared_run.h"
+#include "run/prepared_run.h"
 #include "test_support.h"
 
 namespace ppcbed {

@@ -5,10 +5,10 @@
 
 #include <cmath>
 
-#include "ppc/funnel_math.h"
-#include "prepared_run.h"
-#include "test_support.h"
 #include "captured_run.h"
+#include "controllers/ppc/funnel_math.h"
+#include "run/prepared_run.h"
+#include "test_support.h"
 
 namespace ppcbed {
 namespace {

@@ -1,4 +1,4 @@
-#include "prepared_run.h"
+#include "run/prepared_run.h"
 
 #include <gtest/gtest.h>
 
@@ -7,10 +7,10 @@
 #include <fstream>
 #include <sstream>
 
-#include "config_error.h"
-#include "run_folder.h"
+#include "base/config_error.h"
+#include "run/run_folder.h"
 #include "test_support.h"
-#include "trace_reader.h"
+#include "trace/trace_reader.h"
 
 namespace ppcbed {
 namespace {

@@ -1,13 +1,13 @@
 // Each scenario field is listed once (scenario_fields.h) and walked by two visitors: the YAML
 // reader and Scenario::Validate. A bad value must be refused by both, under the same key and
 // with the same problem, so a scenario built in code is held to the file's rules.
-#include "scenario_fields.h"
+#include "run/scenario_fields.h"
 
 #include <gtest/gtest.h>
 
 #include <functional>
 
-#include "scenario_checker.h"
+#include "run/scenario_checker.h"
 
 namespace ppcbed {
 namespace {

@@ -6,8 +6,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "config_error.h"
-#include "input_error.h"
+#include "base/config_error.h"
+#include "base/input_error.h"
 #include "reader_input.h"
 #include "scenario_input.h"
 #include "test_support.h"

@@ -1,4 +1,4 @@
-#include "scenario.h"
+#include "run/scenario.h"
 
 #include <gtest/gtest.h>
 

@@ -3,8 +3,8 @@
 // bad spec is refused by key.
 #include <gtest/gtest.h>
 
+#include "base/config_error.h"
 #include "captured_run.h"
-#include "config_error.h"
 #include "test_support.h"
 
 namespace ppcbed {

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "base/config_error.h"
 #include "captured_run.h"
-#include "config_error.h"
 #include "test_support.h"
 
 namespace ppcbed {

@@ -1,0 +1,164 @@
+#include "controllers/registry.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "math/matrix_rows.h"
+
+#include "controllers/classic/saturated_pid.h"
+#include "controllers/funnel/funnel_controller.h"
+#include "controllers/lowcomplexity/low_complexity_ppc.h"
+#include "controllers/ppc/ppc_backstepping.h"
+
+namespace ppcbed {
+namespace {
+
+std::unique_ptr<Controller> MakePid(YamlSection& p, int order) {
+  SaturatedPidParams params;
+  params.kp = p.Double("kp");
+  params.kd = p.Double("kd", 0.0);
+  params.ki = p.Double("ki", 0.0);
+  params.anti_windup = p.String("anti_windup", std::string("conditional"), {"conditional", "back_calculation"}) ==
+                               "conditional"
+                           ? AntiWindup::kConditional
+                           : AntiWindup::kBackCalculation;
+  if (params.anti_windup == AntiWindup::kBackCalculation || p.Has("tracking_time")) {
+    params.tracking_time = p.Double("tracking_time");
+  }
+  params.derivative = p.String("derivative", std::string("error"), {"error", "measurement"}) == "error"
+                          ? DerivativeOn::kError
+                          : DerivativeOn::kMeasurement;
+  params.filter_time = p.Double("filter_time", 0.0);
+  return std::make_unique<SaturatedPid>(params, order);
+}
+
+// Keys shared by sappc and gppc (controllers/ppc/ppc_backstepping.h lists them with units).
+ppc::PpcParams ReadPpcCommon(YamlSection& p, int order, ppc::DecayLaw decay) {
+  ppc::PpcParams params;
+  params.decay = decay;
+  params.c = p.Vector("c");
+  for (int i = 1; i <= kMaxPlantOrder; ++i) {
+    const std::string key = "phi" + std::to_string(i);
+    if (i <= order) {
+      params.phi.push_back(p.Regressor(key));
+    } else if (p.Has(key)) {
+      p.Fail(key, "the plant has order " + std::to_string(order) + ", so the controller takes phi1 … phi" +
+                      std::to_string(order) + " only");
+    }
+  }
+  const int r = params.phi[0].size();
+  params.input_gain = p.Double("input_gain", 1.0);
+  params.gamma = RowsToMatrix(p.Matrix("gamma", r));
+  params.psi_inf = p.Double("psi_inf");
+  params.theta_max = p.Double("theta_max");
+  const std::vector<double> theta0 = p.Vector("theta_hat0", std::vector<double>(r, 0.0));
+  params.theta_hat0 = Eigen::Map<const Eigen::VectorXd>(theta0.data(), static_cast<Eigen::Index>(theta0.size()));
+  params.saturation = p.Bool("saturation", order >= 2);
+  params.compensator = p.Bool("compensator", true);
+  // λ and ϱ2 act only with saturation (λ only with ξ); still accepted without it, so one
+  // scenario file can toggle `saturation` (e.g. --set controller.saturation=false).
+  if ((params.saturation && params.compensator) || p.Has("lambda")) params.lambda = p.Double("lambda");
+  params.nonlinear_damping = p.Bool("nonlinear_damping", false);
+  params.psi_form = p.String("psi_form", std::string("rate"), {"rate", "literal"}) == "rate" ? ppc::PsiForm::kRate
+                                                                                              : ppc::PsiForm::kLiteral;
+  params.adaptation_term = p.String("adaptation_term", std::string("projected"), {"projected", "table"}) == "projected"
+                               ? ppc::AdaptationTerm::kProjected
+                               : ppc::AdaptationTerm::kTable;
+  return params;
+}
+
+std::unique_ptr<Controller> MakeSappc(YamlSection& p, int order) {
+  ppc::PpcParams params = ReadPpcCommon(p, order, ppc::DecayLaw::kAdaptive);
+  params.rho1 = p.Double("rho1");
+  if (params.saturation || p.Has("rho2")) params.rho2 = p.Double("rho2");
+  params.eps0 = p.Double("eps0", 0.0);
+  params.delta_ddot = p.String("delta_ddot", std::string("model"), {"model", "neglect"}) == "model"
+                          ? ppc::DeltaDdot::kModel
+                          : ppc::DeltaDdot::kNeglect;
+  params.delta_update = p.String("delta_update", std::string("exponential"), {"exponential", "euler"}) == "exponential"
+                            ? ppc::DeltaUpdate::kExponential
+                            : ppc::DeltaUpdate::kEuler;
+  return std::make_unique<ppc::PpcBackstepping>(params, order);
+}
+
+std::unique_ptr<Controller> MakeGppc(YamlSection& p, int order) {
+  ppc::PpcParams params = ReadPpcCommon(p, order, ppc::DecayLaw::kFixed);
+  params.delta = p.Double("delta");
+  return std::make_unique<ppc::PpcBackstepping>(params, order);
+}
+
+// The keys of ReadPpcCommon, then the controller's own.
+std::vector<std::string> PpcKeys(std::vector<std::string> own) {
+  std::vector<std::string> keys = {"name",       "c",          "phi1",       "phi2",       "phi3",       "phi4",
+                                   "input_gain", "gamma",      "psi_inf",    "theta_max",  "theta_hat0",
+                                   "saturation", "compensator", "lambda",    "nonlinear_damping",
+                                   "psi_form",   "adaptation_term"};
+  keys.insert(keys.end(), own.begin(), own.end());
+  return keys;
+}
+
+std::unique_ptr<Controller> MakeLowComplexityPpc(YamlSection& p, int order) {
+  LowComplexityPpcParams params;
+  params.k = p.Vector("k");
+  params.rho0 = p.Vector("rho0");
+  params.rho_inf = p.Vector("rho_inf");
+  params.decay = p.Vector("decay");
+  return std::make_unique<LowComplexityPpc>(params, order);
+}
+
+std::unique_ptr<Controller> MakeFunnel(YamlSection& p, int order) {
+  FunnelParams params;
+  params.gain = p.Double("gain");
+  params.psi0 = p.Vector("psi0");
+  params.psi_inf = p.Vector("psi_inf");
+  params.decay = p.Vector("decay");
+  return std::make_unique<FunnelController>(params, order);
+}
+
+}  // namespace
+
+const std::vector<ControllerEntry>& ControllerRegistry() {
+  static const std::vector<ControllerEntry> registry = {
+      {"pid", "saturated PID tracking y_d: conditional or back-calculation anti-windup, derivative on the error or "
+       "the measurement, an output filter",
+       {"name", "kp", "kd", "ki", "anti_windup", "tracking_time", "derivative", "filter_time"}, MakePid},
+      {"sappc", "self-adjusting prescribed performance control, decay rate by law (16)/(11) (the paper's)",
+       PpcKeys({"rho1", "rho2", "eps0", "delta_ddot", "delta_update"}), MakeSappc},
+      {"gppc", "global prescribed performance control with a constant decay rate delta ([zhao2021] baseline; "
+       "carries this paper's compensator xi under saturation unless compensator: false)",
+       PpcKeys({"delta"}), MakeGppc},
+      {"lcppc", "low-complexity approximation-free PPC (Bechlioulis and Rovithakis 2014): u = -k_n T(xi_n), "
+       "no model, no adaptation", {"name", "k", "rho0", "rho_inf", "decay"}, MakeLowComplexityPpc},
+      {"funnel", "funnel control, relative degree 1 (Ilchmann, Ryan, Sangwin 2002) and 2 to 4 (Berger, Le, Reis 2018): "
+       "v = -g k e, k = 1/(1 - phi^2 e^2)", {"name", "gain", "psi0", "psi_inf", "decay"}, MakeFunnel},
+  };
+  return registry;
+}
+
+std::unique_ptr<Controller> MakeController(YamlSection& section, int plant_order) {
+  std::vector<std::string> names;
+  for (const auto& entry : ControllerRegistry()) names.push_back(entry.name);
+  const std::string name = section.String("name", std::nullopt, names);
+  for (const auto& entry : ControllerRegistry()) {
+    if (entry.name != name) continue;
+    try {
+      std::unique_ptr<Controller> controller = entry.make(section, plant_order);
+      for (const auto& key : section.read_keys()) {  // keeps entry.keys in step with what make() reads
+        if (std::find(entry.keys.begin(), entry.keys.end(), key) == entry.keys.end()) {
+          throw std::logic_error("controller '" + name + "' reads key '" + key + "' missing from its registry keys");
+        }
+      }
+      section.RejectUnknownKeys();
+      return controller;
+    } catch (const ParameterError& error) {
+      section.RejectKeysOtherThan(entry.keys);  // a misspelt key explains a bad value better
+      section.Rethrow(error);
+    } catch (const ConfigError&) {
+      section.RejectKeysOtherThan(entry.keys);  // e.g. "kp is missing" because "kpp" was written
+      throw;
+    }
+  }
+  section.Fail("name", "no controller named '" + name + "'");
+}
+
+}  // namespace ppcbed

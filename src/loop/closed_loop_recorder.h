@@ -1,0 +1,78 @@
+// Bookkeeping shared by the sampled and the continuous loop (simulation.h): the checks that
+// end a run (stop request, state out of range, funnel left, non-finite command or signal),
+// the trace row and the run's metrics.
+#pragma once
+
+#include <Eigen/Core>
+#include <cmath>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "loop/controller.h"
+#include "loop/run_metrics.h"
+#include "loop/simulation_options.h"
+#include "loop/yardstick.h"
+#include "trace/trace_sink.h"
+
+namespace ppcbed {
+
+// The trace's columns: t, x1..xn, then x1_measured..xn_measured when the sensors can differ
+// from the true state (sensor_channel.h), yd, e, v, u (each with its role), then the
+// controller's declared signals.
+OutputLayout TraceLayout(int order, const Controller& controller, bool measured_state);
+
+class ClosedLoopRecorder {
+ public:
+  // Sends the trace's columns to `trace` (may be null).
+  ClosedLoopRecorder(int order, const Controller& controller, const SimulationOptions& options, double u_max,
+                     TraceSink* trace);
+
+  // True (and the run's end recorded) when the options' stop flag is set.
+  bool StopRequested(double t);
+  // False (and the run's end recorded) when the plant state is not finite or out of range.
+  bool StateOk(double t, const Eigen::VectorXd& x);
+  // False (and the run's end recorded) when the controller left the funnel, the true error
+  // `e` did while the controller saw a faulty measurement, its funnel reopened past the first
+  // finite P after t = 0, or it produced NaN.
+  bool OutputOk(double t, double e, const ControlOutput& out);
+  // One trace row: the true state at t, the command and the input applied from t on; the
+  // measured state the controller saw when the trace has its columns.
+  void Record(double t, const Eigen::VectorXd& x, const Eigen::VectorXd& measured, double yd, double v, double u,
+              const Eigen::VectorXd& signals);
+  void End(RunStatus status, double t, const std::string& signal, double value, const std::string& reason);
+  // Adds what caused the end to its reason ("…: controller.phi2 entry 1 (x2/0) is inf at …").
+  void ExplainEnd(const std::string& cause) {
+    if (!cause.empty()) metrics_.reason += ": " + cause;
+  }
+
+  bool running() const { return metrics_.status == RunStatus::kOk; }
+  // `end_time` is reached with error `e_end` when the run completed.
+  RunMetrics Finish(bool completed, double end_time, double e_end, std::vector<std::string> warnings);
+
+ private:
+  bool FunnelBounded(double t, const ControlOutput& out);
+
+  const SimulationOptions& options_;
+  double u_max_;
+  TraceSink* trace_;
+  int n_;
+  bool measured_columns_;
+  OutputLayout columns_;
+  const OutputLayout& signals_;
+  const OutputLayout& internal_;
+  int funnel_;  // index of the kFunnel signal, or -1
+  std::optional<double> funnel_bound_;  // first finite P after t = 0
+  double narrowest_P_ = INFINITY;       // min P so far
+  RunMetrics metrics_;
+  Yardstick yardstick_;
+  std::vector<double> row_;  // the last row recorded (Finish reads its signals)
+  long rows_to_trace_ = 1;  // rows until the next one goes to the trace (the first does)
+  long saturated_ = 0;
+  double last_outside_band_ = -1.0;  // time of the last row with |e| > band
+  double last_e_ = 0.0;
+  std::string bad_name_;
+  double bad_value_ = 0.0;
+};
+
+}  // namespace ppcbed

@@ -1,0 +1,94 @@
+// The controller interface of the simulation loop, in the style of Drake's systems: a
+// controller is an immutable object; its internal state (integrator, θ̂, ξ, δ, …) belongs to
+// the caller, who integrates the derivative the controller returns. Reset, replay and
+// testing a controller at any state need nothing more.
+//
+// A controller declares, once, in its constructor: its internal state entries (`states_`) and
+// the signals it writes to the trace (`signals_`), each by name, unit and role
+// (output_layout.h). Evaluate writes output->signals[i] for each declared slot i.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "math/signals.h"
+#include "trace/output_layout.h"
+
+namespace ppcbed {
+
+// What a controller sees at one control update.
+struct ControlContext {
+  double t = 0.0;              // s
+  Eigen::VectorXd x;           // plant state x1..xn (x1 in m, x2 in m/s for the MSD)
+  SignalSample reference;      // y_d and its derivatives
+  double input_limit = 0.0;    // ū [N], read from the plant (the MJCF ctrlrange)
+};
+
+// What a controller returns at one control update. The loop sizes the vectors once
+// (state_dot: states().size(), signals: signals().size()).
+struct ControlOutput {
+  double v = 0.0;                 // commanded input [N], before saturation
+  Eigen::VectorXd state_dot;      // d/dt of the controller's internal state
+  // Optional: a_i when state_dot_i = a_i·s_i + b_i is linear in its own entry (0 = not
+  // declared). The sampled loop then steps that entry exactly over the period with b_i held,
+  // s_i·e^{a_i T} + b_i·(e^{a_i T} − 1)/a_i, so a state that decays multiplicatively keeps its
+  // sign; it steps the others by forward Euler. Continuous integration uses state_dot only.
+  Eigen::VectorXd state_rate;
+  Eigen::VectorXd signals;        // the declared signals, for the trace
+  // Set by the controller when the prescribed performance funnel is left (|e| ≥ P, i.e.
+  // |ζ| ≥ 1): the transformed error is undefined there and the run ends as "violated". The
+  // loop clears it before every Evaluate; a controller only ever sets it.
+  bool funnel_violated = false;
+  // With funnel_violated: the declared signal that reached its bound when it is not the error
+  // against P (an inner funnel: e.g. ξ2 of a low-complexity PPC); -1 for |e| ≥ P itself.
+  int violated_signal = -1;
+};
+
+class Controller;
+
+// A ControlOutput with its vectors sized (and zeroed) for `controller`.
+ControlOutput SizedOutput(const Controller& controller);
+
+// One control period T of the internal state `s` as the sampled loop steps it: exactly for the
+// entries with a declared state_rate, by forward Euler for the others (simulation.h).
+void StepControllerState(const ControlOutput& out, double T, Eigen::VectorXd* s);
+
+class Controller {
+ public:
+  virtual ~Controller() = default;
+
+  // Registry name (e.g. "pid").
+  virtual std::string name() const = 0;
+  // Internal state entries, in order; may be empty.
+  const OutputLayout& states() const { return states_; }
+  // Signals written to the trace after the loop's own columns. The loop computes max |e|/P
+  // from the kFunnel signal, when there is one.
+  const OutputLayout& signals() const { return signals_; }
+
+  // Internal state at t = 0; may depend on the initial plant state (e.g. μ0 of the PIF).
+  virtual Eigen::VectorXd InitialState(const ControlContext& context) const = 0;
+  // Command, state derivative and signals at `context` and internal state `state`.
+  virtual void Evaluate(const ControlContext& context, const Eigen::VectorXd& state,
+                        ControlOutput* output) const = 0;
+  // The parameter key that makes this controller model the input limit ū (h(v) = ū tanh(v/ū)
+  // and the like), so that it needs a finite one; "" when it does not. The run refuses such a
+  // controller on a plant without saturation, naming this key.
+  virtual std::string InputLimitKey() const { return ""; }
+  // Maps a state produced by a discrete integration step back into the set the continuous
+  // law keeps invariant (‖θ̂‖ ≤ θM, δ ≥ 0, …). Default: no constraint.
+  virtual void ProjectState(Eigen::VectorXd* /*state*/) const {}
+  // How the controller's recorded programs run now ("recursion: compiled (…)", one entry a
+  // program; tiered_program.h); empty for a controller without programs.
+  virtual std::vector<std::string> Runners() const { return {}; }
+  // Why the command at `context` is not finite, when the controller can tell (a regressor that
+  // is NaN or infinite there); "" otherwise. Asked only after a run has diverged.
+  virtual std::string NonFiniteCause(const ControlContext& /*context*/) const { return ""; }
+
+ protected:
+  // Filled by the derived constructor, never changed after it.
+  OutputLayout states_;
+  OutputLayout signals_;
+};
+
+}  // namespace ppcbed

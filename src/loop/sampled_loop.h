@@ -1,0 +1,100 @@
+// The sampled-data closed loop, advanced one control period at a time: what `Simulate` runs to
+// the end (simulation.h), and what a caller steps, inspects and drives from outside.
+//
+// Update k, at t_k = k·T:
+//   1. read x(t_k) from the plant (through the sensors, when the scenario has them), sample
+//      y_d(t_k) and its derivatives;
+//   2. evaluate the controller: v_k, ṡ_k = f(t_k, x(t_k), s_k), signals;
+//   3. hold the command — v_k, or one given from outside — over [t_k, t_k + T] (through the
+//      actuator channel, when there is one) while the plant advances;
+//   4. step the controller state (StepControllerState) and project it (ProjectState).
+// The recorder checks every update (stop request, state range, funnel, finite command and
+// signals), writes the trace row and keeps the metrics; the first failed check ends the episode.
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+
+#include "loop/closed_loop_recorder.h"
+#include "loop/controller.h"
+#include "loop/run_metrics.h"
+#include "loop/simulation_options.h"
+#include "loop/stressors/actuator_channel.h"
+#include "loop/stressors/sensor_channel.h"
+#include "math/signals.h"
+#include "plant/plant.h"
+#include "trace/trace_sink.h"
+
+namespace ppcbed {
+
+// Whole control periods of `options` (duration / period, to a tolerance for decimal periods).
+// Throws std::invalid_argument when x0 does not have `order` entries, the duration or the
+// period is not positive, or there are too many updates.
+long ControlUpdates(const SimulationOptions& options, int order);
+
+class SampledLoop {
+ public:
+  // Starts an episode at t = 0: the plant reset to options.x0, the controller state from its
+  // InitialState, the trace's columns sent to `trace` (may be null). The plant, the controller
+  // and the sink must outlive the loop. Throws std::invalid_argument as ControlUpdates does.
+  SampledLoop(Plant& plant, const Controller& controller, const SimulationOptions& options, TraceSink* trace);
+  SampledLoop(const SampledLoop&) = delete;
+  SampledLoop& operator=(const SampledLoop&) = delete;
+
+  // Starts a new episode as the constructor does (the trace's columns are sent again); with
+  // `sensor_seed`, the sensor noise stream starts from it instead of the scenario's seed.
+  void Reset(std::optional<int> sensor_seed = std::nullopt);
+
+  // One control period with the controller's command. Returns false when the episode has
+  // ended (at this step or before): completed, or ended by a check.
+  bool Step();
+  // One control period with `v` applied in place of the controller's command. The controller
+  // is still evaluated (its state, signals and funnel checks go on), and the trace's v is `v`.
+  // Throws std::invalid_argument when `v` is not finite.
+  bool Step(double v);
+
+  bool done() const { return ended_; }
+  // t_k of the next update (the end time once done).
+  double time() const { return static_cast<double>(k_) * period_; }
+  long update() const { return k_; }
+  long updates() const { return updates_; }
+  double period() const { return period_; }
+  // The true plant state now.
+  const Eigen::VectorXd& state() const { return plant_.state(); }
+  // The state the controller saw at the last update (the true one without sensors).
+  const Eigen::VectorXd& measured_state() const { return context_.x; }
+  const Eigen::VectorXd& controller_state() const { return s_; }
+  // The controller's last evaluation (command, state derivative, signals).
+  const ControlOutput& output() const { return out_; }
+  // Updates whose command came from outside (Step(v)).
+  long outside_commands() const { return outside_commands_; }
+
+  // Ends the episode and returns its metrics, as Simulate does. Steps after it return false.
+  RunMetrics Finish();
+
+ private:
+  bool Advance(const double* outside);
+  void Sample();
+  const Eigen::VectorXd& TrueState() const { return sensors_ ? truth_ : context_.x; }
+
+  Plant& plant_;
+  const Controller& controller_;
+  SimulationOptions options_;
+  TraceSink* trace_;
+  const Signal reference_;
+  const double period_;
+  const long updates_;
+  std::optional<ClosedLoopRecorder> recorder_;
+  std::optional<SensorChannel> sensors_;
+  std::optional<ActuatorChannel> actuator_;
+  ControlContext context_;
+  Eigen::VectorXd truth_;  // the true state at t_k when sensors can make it differ from context_.x
+  Eigen::VectorXd s_;
+  ControlOutput out_;
+  long k_ = 0;
+  long outside_commands_ = 0;
+  bool ended_ = false;
+  bool finished_ = false;
+};
+
+}  // namespace ppcbed

@@ -1,0 +1,163 @@
+#include "plant/continuous_integrators.h"
+
+#include <boost/numeric/odeint.hpp>
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "base/config_error.h"
+
+namespace ppcbed {
+namespace {
+
+// Thrown from the right-hand side when a trial stage leaves the funnel.
+struct LeftTheFunnel {
+  double t;
+};
+
+// An explicit method on a stiff stretch would crawl for hours: stop and say so instead.
+constexpr long kMaxStepsPerCall = 20000;
+
+class Dopri5 final : public ContinuousIntegrator {
+ public:
+  Dopri5(ClosedLoopRhs rhs, double abs_tol, double rel_tol)
+      : rhs_(std::move(rhs)), stepper_(boost::numeric::odeint::make_controlled(
+                                  abs_tol, rel_tol, boost::numeric::odeint::runge_kutta_dopri5<State>())) {}
+
+  IntegrationOutcome Integrate(double t0, double t1, std::vector<double>* y, bool /*restarted*/) override {
+    auto system = [this](const State& s, State& ds, double t) {
+      if (!rhs_(t, s.data(), ds.data())) throw LeftTheFunnel{t};
+    };
+    if (dt_ <= 0) dt_ = (t1 - t0) / 4;
+    double t = t0;
+    for (long steps = 0; t < t1; ++steps) {
+      if (steps > kMaxStepsPerCall) {
+        return {IntegrationOutcome::Kind::kTooStiff, t,
+                "the loop is too stiff for Dormand-Prince here (more than " + std::to_string(kMaxStepsPerCall) +
+                    " steps in one output period, step " + FormatDouble(dt_) + " s); try ode.integrator: cvode"};
+      }
+      double h = std::min(dt_, t1 - t);
+      const State saved = *y;
+      try {
+        stepper_.try_step(system, *y, t, h);  // success: t advanced; fail: y, t unchanged
+        dt_ = h;                              // the step size the controller suggests next
+      } catch (const LeftTheFunnel& left) {
+        // A trial stage left the funnel: retry smaller, unless the step is already tiny.
+        *y = saved;
+        if (h < 1e-12 * (t1 - t0)) return {IntegrationOutcome::Kind::kLeftFunnel, left.t, ""};
+        dt_ = h / 4;
+      }
+    }
+    return {IntegrationOutcome::Kind::kReached, t1, ""};
+  }
+
+ private:
+  using State = std::vector<double>;
+  ClosedLoopRhs rhs_;
+  decltype(boost::numeric::odeint::make_controlled(0.0, 0.0, boost::numeric::odeint::runge_kutta_dopri5<State>()))
+      stepper_;
+  double dt_ = 0.0;
+};
+
+class Cvode final : public ContinuousIntegrator {
+ public:
+  Cvode(ClosedLoopRhs rhs, int size, double abs_tol, double rel_tol)
+      : rhs_(std::move(rhs)), size_(size), abs_tol_(abs_tol), rel_tol_(rel_tol) {
+    if (SUNContext_Create(nullptr, &context_) != 0) throw std::runtime_error("SUNContext_Create failed");
+    y_ = N_VNew_Serial(size, context_);
+    matrix_ = SUNDenseMatrix(size, size, context_);
+    solver_ = SUNLinSol_Dense(y_, matrix_, context_);
+    memory_ = CVodeCreate(CV_BDF, context_);
+    if (y_ == nullptr || matrix_ == nullptr || solver_ == nullptr || memory_ == nullptr) {
+      Release();
+      throw std::runtime_error("CVODE could not allocate its workspace");
+    }
+  }
+  ~Cvode() override { Release(); }
+  Cvode(const Cvode&) = delete;
+  Cvode& operator=(const Cvode&) = delete;
+
+  IntegrationOutcome Integrate(double t0, double t1, std::vector<double>* y, bool restarted) override {
+    double* data = N_VGetArrayPointer(y_);
+    if (!initialized_ || restarted) {
+      for (int i = 0; i < size_; ++i) data[i] = (*y)[i];
+      if (!initialized_) {
+        Check(CVodeInit(memory_, &Cvode::Rhs, t0, y_), "CVodeInit");
+        Check(CVodeSStolerances(memory_, rel_tol_, abs_tol_), "CVodeSStolerances");
+        Check(CVodeSetLinearSolver(memory_, solver_, matrix_), "CVodeSetLinearSolver");
+        Check(CVodeSetUserData(memory_, this), "CVodeSetUserData");
+        Check(CVodeSetMaxNumSteps(memory_, 200000), "CVodeSetMaxNumSteps");
+        Check(CVodeSetErrHandlerFn(memory_, &Cvode::RecordError, this), "CVodeSetErrHandlerFn");
+        initialized_ = true;
+      } else {
+        Check(CVodeReInit(memory_, t0, y_), "CVodeReInit");
+      }
+    }
+    Check(CVodeSetStopTime(memory_, t1), "CVodeSetStopTime");
+    left_at_ = NAN;
+    sunrealtype reached = t0;
+    const int flag = CVode(memory_, t1, y_, &reached, CV_NORMAL);
+    for (int i = 0; i < size_; ++i) (*y)[i] = data[i];
+    if (flag >= 0) return {IntegrationOutcome::Kind::kReached, t1, ""};
+    if (!std::isnan(left_at_)) return {IntegrationOutcome::Kind::kLeftFunnel, left_at_, ""};
+    if (flag == CV_TOO_MUCH_WORK) {
+      return {IntegrationOutcome::Kind::kTooStiff, reached, "CVODE took more than 200000 steps in one output period"};
+    }
+    return {IntegrationOutcome::Kind::kFailed, reached,
+            std::string("CVODE failed: ") + CVodeGetReturnFlagName(flag) + " (" + last_error_ + ")"};
+  }
+
+ private:
+  static int Rhs(sunrealtype t, N_Vector y, N_Vector y_dot, void* user) {
+    auto* self = static_cast<Cvode*>(user);
+    if (self->rhs_(t, N_VGetArrayPointer(y), N_VGetArrayPointer(y_dot))) return 0;
+    self->left_at_ = t;
+    return 1;  // recoverable: CVODE retries with a smaller step
+  }
+  // CVODE's own messages go into the outcome, not to stderr.
+  static void RecordError(int /*code*/, const char* /*module*/, const char* /*function*/, char* message, void* user) {
+    static_cast<Cvode*>(user)->last_error_ = message;
+  }
+  void Check(int flag, const char* what) {
+    if (flag < 0) throw std::runtime_error(std::string(what) + " failed: " + CVodeGetReturnFlagName(flag));
+  }
+  void Release() {
+    if (memory_ != nullptr) CVodeFree(&memory_);
+    if (solver_ != nullptr) SUNLinSolFree(solver_);
+    if (matrix_ != nullptr) SUNMatDestroy(matrix_);
+    if (y_ != nullptr) N_VDestroy(y_);
+    if (context_ != nullptr) SUNContext_Free(&context_);
+    memory_ = nullptr;
+    solver_ = nullptr;
+    matrix_ = nullptr;
+    y_ = nullptr;
+  }
+
+  ClosedLoopRhs rhs_;
+  int size_;
+  double abs_tol_, rel_tol_;
+  SUNContext context_ = nullptr;
+  N_Vector y_ = nullptr;
+  SUNMatrix matrix_ = nullptr;
+  SUNLinearSolver solver_ = nullptr;
+  void* memory_ = nullptr;
+  bool initialized_ = false;
+  double left_at_ = NAN;
+  std::string last_error_;
+};
+
+}  // namespace
+
+std::unique_ptr<ContinuousIntegrator> MakeContinuousIntegrator(const std::string& name, ClosedLoopRhs rhs, int size,
+                                                               double abs_tol, double rel_tol) {
+  if (name == "dopri5") return std::make_unique<Dopri5>(std::move(rhs), abs_tol, rel_tol);
+  if (name == "cvode") return std::make_unique<Cvode>(std::move(rhs), size, abs_tol, rel_tol);
+  throw std::invalid_argument("unknown integrator '" + name + "' (dopri5 or cvode)");
+}
+
+}  // namespace ppcbed

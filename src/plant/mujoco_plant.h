@@ -1,0 +1,104 @@
+// Plant adapter over a MuJoCo model (models/msd.xml, pendulum.xml, msd_lag.xml,
+// flexible_joint.xml). The state map, as the scenario's binding says:
+//   x1 = qpos of `joint` (a slide or hinge), x2 = its qvel;
+//   a first-order actuator (<general dyntype="filter">): x3 = its activation;
+//   a second joint `joint2` (two-mass plants such as the flexible joint): x3 = c·q2,
+//   x4 = c·q̇2, with the scale c = `joint2_scale` the controller is told.
+// u = the named actuator's input, saturated by the model's ctrlrange (a motor's force, or the
+// command a filter follows); d(t) added to qfrc_applied of x1's DoF. A parameter change
+// (parameter_change.h) is applied to the plant's own copy of the model at every physics step;
+// a mass or inertia change also re-derives MuJoCo's constants (mj_setConst), as compiling the
+// model with the new value would.
+// The reference marker (a mocap body) follows y_d along a slide, or turns to it about a hinge,
+// when a force can depend on it (a geom that collides, a site, a child body, an equality
+// constraint); a marker that is only drawn stays put, and the video places it from the trace.
+#pragma once
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "base/config_error.h"
+#include "math/signals.h"
+#include "plant/mujoco_handles.h"
+#include "plant/parameter_change.h"
+#include "plant/plant.h"
+
+namespace ppcbed {
+
+struct MujocoPlantBinding {
+  std::string joint = "slide";
+  std::string actuator = "motor";
+  std::string reference_body = "reference";  // mocap marker for y_d; "" or absent: none
+  std::string joint2;                         // "": one joint; else x3 = c·q2, x4 = c·q̇2
+  double joint2_scale = 1.0;                  // c
+};
+
+class MujocoPlant final : public Plant {
+ public:
+  // `model` is shared (not owned) and must outlive the plant; each plant owns its mjData, and
+  // its own copy of the model when `change` is active. `model_label` names the model in
+  // errors. Throws std::invalid_argument naming the joint or actuator when the model lacks it,
+  // or when the actuator is not a symmetric, ctrl-limited motor or filter with a positive gear
+  // on the last bound joint; ParameterError (key parameter_change.name) when `change` names nothing in the model.
+  MujocoPlant(const mjModel* model, const std::string& model_label, const MujocoPlantBinding& binding,
+              const SignalSpec& disturbance, const SignalSpec& reference, int steps_per_control,
+              const ParameterChange& change = {});
+
+  int order() const override { return static_cast<int>(sources_.size()); }
+  double input_limit() const override { return u_max_; }
+  void Reset(const Eigen::VectorXd& x0) override;
+  void Advance(double t0, double v) override;
+  const Eigen::VectorXd& state() const override { return x_; }
+  double applied_input() const override;
+  std::optional<std::string> fault() const override { return fault_; }
+  const std::vector<std::string>& warnings() const override { return warnings_; }
+  // x1 in m or rad (slide or hinge), u in the actuated joint's generalized force: N or N·m.
+  PlantUnits units() const override;
+
+  const mjModel* model() const { return model_; }
+  const mjData* data() const { return data_.get(); }
+  int dof() const { return dof_; }
+  int actuator() const { return actuator_; }
+
+ private:
+  // One state entry: scale × an entry of qpos, qvel or act.
+  struct StateSource {
+    enum class Array { kQpos, kQvel, kAct } array;
+    int index;
+    double scale;
+  };
+
+  void BindJoints(const std::string& model_label, const MujocoPlantBinding& binding);
+  void BindActuator(const std::string& model_label, const MujocoPlantBinding& binding, int driven_joint);
+  void BindParameterChange(const ParameterChange& change);
+  double& Entry(const StateSource& source) const;
+  void ApplyParameterChange(double t);
+  void ReadState();
+  void PlaceReference(double t);
+  void CheckWarnings(double t);
+
+  ModelPtr owned_model_;  // set when a parameter changes during the run
+  const mjModel* model_;
+  DataPtr data_;
+  Signal disturbance_;
+  Signal reference_;
+  int steps_per_control_;
+  int joint_ = -1;
+  int dof_ = -1;
+  int actuator_ = -1;
+  int act_ = -1;  // index in mjData::act of a filter actuator's activation, or -1
+  int mocap_ = -1;  // the marker the plant moves, or -1
+  double u_max_ = 0.0;
+  std::vector<StateSource> sources_;
+  ParameterChange change_;
+  std::vector<std::pair<double*, double>> changed_;  // the entries of owned_model_ changed, with p0
+  double applied_scale_ = NAN;                        // p/p0 now in owned_model_
+  DataPtr scratch_;                                   // for mj_setConst
+  Eigen::VectorXd x_;
+  std::optional<std::string> fault_;
+  std::vector<std::string> warnings_;
+  int warning_counts_[mjNWARNING] = {};
+};
+
+}  // namespace ppcbed

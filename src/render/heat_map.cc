@@ -1,0 +1,148 @@
+#include "render/heat_map.h"
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "base/number_format.h"
+#include "render/canvas.h"
+
+namespace ppcbed {
+namespace {
+
+constexpr double kPlot = 150;  // a panel's side, pt
+constexpr double kLeft = 48, kTop = 40, kBottom = 36, kGap = 22, kBar = 64;
+constexpr double kFont = 7;
+const Rgb kMissing{0.84, 0.84, 0.84};
+
+// Status colours: ok green, violated orange, diverged dark red, unbounded yellow, invalid
+// purple, interrupted grey.
+Rgb CategoryColour(const std::string& name) {
+  if (name == "ok") return {60 / 255.0, 170 / 255.0, 90 / 255.0};
+  if (name == "violated") return {245 / 255.0, 140 / 255.0, 40 / 255.0};
+  if (name == "diverged") return {170 / 255.0, 40 / 255.0, 40 / 255.0};
+  if (name == "unbounded") return {230 / 255.0, 200 / 255.0, 40 / 255.0};
+  if (name == "invalid") return {150 / 255.0, 60 / 255.0, 160 / 255.0};
+  return {0.59, 0.59, 0.59};
+}
+
+std::string Tick(double x) { return EscapeMarkup(FormatSignificant(x, 3, FormatDouble(x))); }
+
+Rgb Viridis(double t) {
+  cv::Mat one(1, 1, CV_8UC1, cv::Scalar(std::clamp(t, 0.0, 1.0) * 255.0));
+  cv::Mat colour;
+  cv::applyColorMap(one, colour, cv::COLORMAP_VIRIDIS);
+  const cv::Vec3b c = colour.at<cv::Vec3b>(0, 0);
+  return {c[2] / 255.0, c[1] / 255.0, c[0] / 255.0};
+}
+
+struct Scale {
+  double lo = INFINITY, hi = -INFINITY;
+};
+
+Scale ValueRange(const HeatMapSpec& spec) {
+  Scale s;
+  for (const auto& panel : spec.panels) {
+    for (double v : panel.cells) {
+      if (std::isfinite(v)) {
+        s.lo = std::min(s.lo, v);
+        s.hi = std::max(s.hi, v);
+      }
+    }
+  }
+  if (!(s.hi > s.lo)) s.hi = s.lo + 1.0;  // one value (or none): a flat scale
+  return s;
+}
+
+double PlotHeight(bool two_axes) { return two_axes ? kPlot : kPlot / 6; }
+
+void DrawPanel(Canvas& c, const HeatMapSpec& spec, size_t p, double plot_h, const Scale& scale) {
+  const int nx = static_cast<int>(spec.x.values.size());
+  const int ny = spec.y.values.empty() ? 1 : static_cast<int>(spec.y.values.size());
+  const double x0 = kLeft + static_cast<double>(p) * (kPlot + kGap);
+  const HeatMapPanel& panel = spec.panels[p];
+  c.Text("<b>" + EscapeMarkup(panel.title) + "</b>", {x0 + kPlot / 2, kTop - 5}, 8, Align::kCentre);
+  for (int iy = 0; iy < ny; ++iy) {
+    for (int ix = 0; ix < nx; ++ix) {
+      const double v = panel.cells[static_cast<size_t>(iy * nx + ix)];
+      const Rgb colour = !std::isfinite(v)               ? kMissing
+                         : !spec.categories.empty() ? CategoryColour(spec.categories[static_cast<size_t>(v)])
+                                                    : Viridis((v - scale.lo) / (scale.hi - scale.lo));
+      Box cell = HeatMapCellBox(nx, spec.y.values.empty() ? 0 : ny, p, ix, iy);
+      cell.width += 0.05;  // no hairline gaps between cells
+      cell.height += 0.05;
+      c.FillBox(cell, colour);
+    }
+  }
+  c.StrokeBox({x0, kTop, kPlot, plot_h}, kInk, 0.6);
+  // x ticks: first, middle, last cell centres.
+  for (int ix : {0, nx / 2, nx - 1}) {
+    const double cx = x0 + (2 * ix + 1) * kPlot / (2 * nx);
+    c.Segment({cx, kTop + plot_h}, {cx, kTop + plot_h + 3}, kInk, 0.6);
+    c.Text(Tick(spec.x.values[static_cast<size_t>(ix)]), {cx, kTop + plot_h + 4}, kFont, Align::kCentre, Align::kStart);
+  }
+  c.Text(EscapeMarkup(spec.x.label), {x0 + kPlot / 2, kTop + plot_h + 15}, kFont + 0.5, Align::kCentre, Align::kStart);
+  if (!spec.y.values.empty() && p == 0) {
+    for (int iy : {0, ny / 2, ny - 1}) {
+      const double cy = kTop + plot_h - (2 * iy + 1) * plot_h / (2 * ny);
+      c.Segment({x0 - 3, cy}, {x0, cy}, kInk, 0.6);
+      c.Text(Tick(spec.y.values[static_cast<size_t>(iy)]), {x0 - 4, cy}, kFont, Align::kEnd, Align::kCentre);
+    }
+    c.Text(EscapeMarkup(spec.y.label), {12, kTop + plot_h / 2}, kFont + 0.5, Align::kCentre, Align::kStart, kInk, 90);
+  }
+}
+
+// A legend of the categories, or the colour bar with its ends and the missing-value swatch.
+void DrawKey(Canvas& c, const HeatMapSpec& spec, double plot_h, const Scale& scale) {
+  const double bx = c.width() - kBar + 10;
+  if (!spec.categories.empty()) {
+    for (size_t k = 0; k < spec.categories.size(); ++k) {
+      const double y = kTop + 2 + static_cast<double>(k) * 12;
+      c.FillBox({bx, y, 8, 8}, CategoryColour(spec.categories[k]));
+      c.Text(EscapeMarkup(spec.categories[k]), {bx + 11, y + 4}, kFont, Align::kStart, Align::kCentre);
+    }
+    return;
+  }
+  const int steps = 64;
+  for (int i = 0; i < steps; ++i) {
+    c.FillBox({bx, kTop + plot_h * (1.0 - (i + 1.0) / steps), 8, plot_h / steps + 0.05}, Viridis((i + 0.5) / steps));
+  }
+  c.StrokeBox({bx, kTop, 8, plot_h}, kInk, 0.6);
+  c.Text(Tick(scale.hi), {bx + 11, kTop}, kFont, Align::kStart, Align::kCentre);
+  c.Text(Tick(scale.lo), {bx + 11, kTop + plot_h}, kFont, Align::kStart, Align::kCentre);
+  const double my = kTop + plot_h + 10;
+  c.FillBox({bx, my, 8, 8}, kMissing);
+  c.Text(EscapeMarkup(spec.missing_label), {bx + 11, my + 4}, kFont, Align::kStart, Align::kCentre);
+}
+
+FigureFormat FormatOf(const std::string& path) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  return ext == ".pdf" ? FigureFormat::kPdf : ext == ".svg" ? FigureFormat::kSvg : FigureFormat::kPng;
+}
+
+}  // namespace
+
+Box HeatMapCellBox(int nx, int ny, size_t panel, int ix, int iy) {
+  const double plot_h = PlotHeight(ny > 0), x0 = kLeft + static_cast<double>(panel) * (kPlot + kGap);
+  const int rows = std::max(ny, 1);
+  // Row 0 of y at the bottom, as on a plot.
+  return {x0 + ix * kPlot / nx, kTop + plot_h - (iy + 1) * plot_h / rows, kPlot / nx, plot_h / rows};
+}
+
+void WriteHeatMap(const std::string& path, const HeatMapSpec& spec) {
+  const size_t panels = spec.panels.size();
+  const double plot_h = PlotHeight(!spec.y.values.empty());
+  const double width = kLeft + static_cast<double>(panels) * kPlot + static_cast<double>(panels - 1) * kGap + kBar;
+  const double height = kTop + plot_h + kBottom + (spec.y.values.empty() ? 24 : 0);
+  Canvas c(FormatOf(path), width, height);
+  const Scale scale = ValueRange(spec);
+  c.Text("<b>" + spec.title + "</b>", {width / 2, 16}, 9, Align::kCentre);
+  for (size_t p = 0; p < panels; ++p) DrawPanel(c, spec, p, plot_h, scale);
+  DrawKey(c, spec, plot_h, scale);
+  c.Write(path);
+}
+
+}  // namespace ppcbed

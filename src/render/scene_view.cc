@@ -1,0 +1,161 @@
+#include "render/scene_view.h"
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <cmath>
+#include <vector>
+
+#include "plant/reference_marker.h"
+#include "render/render_error.h"
+
+namespace ppcbed {
+
+namespace {
+
+std::string Names(const mjModel& m, mjtObj type, int count) {
+  std::string out;
+  for (int i = 0; i < count; ++i) {
+    const char* name = mj_id2name(&m, type, i);
+    if (name == nullptr) continue;
+    out += (out.empty() ? "" : ", ") + std::string(name);
+  }
+  return out.empty() ? "none" : out;
+}
+
+}  // namespace
+
+SceneView::SceneView(const mjModel& model, const std::string& model_label, const MujocoPlantBinding& binding,
+                     const VideoScenario& video, int canvas_width, int canvas_height)
+    : model_(mj_copyModel(nullptr, &model)), canvas_height_(canvas_height), shadows_(video.shadows) {
+  if (!model_) throw RenderError(model_label + ": cannot copy the model for rendering");
+  model_->vis.global.offwidth = canvas_width;
+  model_->vis.global.offheight = canvas_height;
+  data_ = MakeData(model_.get());
+
+  const int joint = mj_name2id(model_.get(), mjOBJ_JOINT, binding.joint.c_str());
+  if (joint < 0) {
+    throw RenderError(model_label + ": plant.joint '" + binding.joint + "' is not a joint of the model (joints: " +
+                      Names(*model_, mjOBJ_JOINT, model_->njnt) + ")");
+  }
+  joint_ = joint;
+  qpos_ = model_->jnt_qposadr[joint];
+  qvel_ = model_->jnt_dofadr[joint];
+  if (!binding.joint2.empty()) {
+    const int joint2 = mj_name2id(model_.get(), mjOBJ_JOINT, binding.joint2.c_str());
+    if (joint2 < 0) {
+      throw RenderError(model_label + ": plant.joint2 '" + binding.joint2 + "' is not a joint of the model (joints: " +
+                        Names(*model_, mjOBJ_JOINT, model_->njnt) + ")");
+    }
+    joint2_qpos_ = model_->jnt_qposadr[joint2];
+    joint2_scale_ = binding.joint2_scale;
+  }
+  if (!binding.reference_body.empty()) {
+    const int body = mj_name2id(model_.get(), mjOBJ_BODY, binding.reference_body.c_str());
+    if (body >= 0) mocap_ = model_->body_mocapid[body];
+  }
+  if (!video.camera.empty()) {
+    camera_ = mj_name2id(model_.get(), mjOBJ_CAMERA, video.camera.c_str());
+    if (camera_ < 0) {
+      throw RenderError(model_label + ": video.camera '" + video.camera + "' is not a camera of the model (cameras: " +
+                        Names(*model_, mjOBJ_CAMERA, model_->ncam) + ")");
+    }
+  }
+
+  mjv_defaultScene(&scene_);
+  mjv_defaultCamera(&camera_state_);
+  mjv_defaultOption(&option_);
+  mjr_defaultContext(&context_);
+  mjv_makeScene(model_.get(), &scene_, 1000);
+  // Font size follows the frame height (MuJoCo's font scales are 50..300 in steps of 50).
+  const int font_scale = canvas_height >= 1400 ? mjFONTSCALE_200 : canvas_height >= 900 ? mjFONTSCALE_150 : mjFONTSCALE_100;
+  mjr_makeContext(model_.get(), &context_, font_scale);
+  Bind();
+  if (context_.offWidth != canvas_width || context_.offHeight != canvas_height) {
+    throw RenderError("off-screen buffer is " + std::to_string(context_.offWidth) + "x" +
+                      std::to_string(context_.offHeight) + ", not the " + std::to_string(canvas_width) + "x" +
+                      std::to_string(canvas_height) + " asked for");
+  }
+}
+
+SceneView::~SceneView() {
+  mjr_freeContext(&context_);
+  mjv_freeScene(&scene_);
+}
+
+void SceneView::Bind() {
+  // OSMesa has a default framebuffer, so MuJoCo starts on the window buffer: switch, and check.
+  mjr_setBuffer(mjFB_OFFSCREEN, &context_);
+  if (context_.currentBuffer != mjFB_OFFSCREEN) throw RenderError("MuJoCo could not bind its off-screen buffer");
+}
+
+void SceneView::PlaceCamera(const mjrRect& viewport) {
+  if (camera_ >= 0) {
+    camera_state_.type = mjCAMERA_FIXED;
+    camera_state_.fixedcamid = camera_;
+    return;
+  }
+  // Frame the model's <statistic> extent across the viewport's width (a slide joint's track
+  // is wide and flat), from the model's <visual global> azimuth and elevation.
+  camera_state_.type = mjCAMERA_FREE;
+  for (int i = 0; i < 3; ++i) camera_state_.lookat[i] = model_->stat.center[i];
+  camera_state_.azimuth = model_->vis.global.azimuth;
+  camera_state_.elevation = model_->vis.global.elevation;
+  const double half_fovy = 0.5 * model_->vis.global.fovy * M_PI / 180.0;
+  const double aspect = static_cast<double>(viewport.width) / viewport.height;
+  const double extent = model_->stat.extent;
+  // At least a quarter of the extent above and below the centre, for very wide viewports.
+  camera_state_.distance = std::max(extent / (std::tan(half_fovy) * aspect), 0.25 * extent / std::tan(half_fovy));
+}
+
+void SceneView::DrawScene(const mjrRect& viewport, const VideoSample& sample, const std::string& caption,
+                          const std::string& status) {
+  Bind();
+  data_->time = sample.t;
+  data_->qpos[qpos_] = sample.x1;
+  data_->qvel[qvel_] = sample.x2;
+  if (joint2_qpos_ >= 0 && std::isfinite(sample.x3)) data_->qpos[joint2_qpos_] = sample.x3 / joint2_scale_;
+  if (std::isfinite(sample.yd)) PlaceReferenceMarker(model_.get(), data_.get(), joint_, mocap_, sample.yd);
+  mj_fwdPosition(model_.get(), data_.get());  // kinematics, tendons (the drawn spring); no dynamics
+  PlaceCamera(viewport);
+  mjv_updateScene(model_.get(), data_.get(), &option_, nullptr, &camera_state_, mjCAT_ALL, &scene_);
+  scene_.flags[mjRND_SHADOW] = shadows_ ? 1 : 0;
+  mjr_render(viewport, &scene_, &context_);
+  mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, caption.c_str(), nullptr, &context_);
+  if (!status.empty()) mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, viewport, status.c_str(), nullptr, &context_);
+}
+
+void SceneView::ReadInto(const mjrRect& rect, cv::Mat* canvas) {
+  Bind();
+  cv::Mat rgb(rect.height, rect.width, CV_8UC3);
+  mjr_readPixels(rgb.data, nullptr, rect, &context_);
+  // GL rows run bottom-up and are RGB; the canvas is top-down BGR.
+  const int top = canvas_height_ - rect.bottom - rect.height;
+  cv::Mat target = (*canvas)(cv::Rect(rect.left, top, rect.width, rect.height));
+  cv::flip(rgb, rgb, 0);
+  cv::cvtColor(rgb, target, cv::COLOR_RGB2BGR);
+}
+
+std::optional<std::array<double, 2>> SceneView::Project(const std::array<double, 3>& world,
+                                                        const mjrRect& viewport) const {
+  // The left eye's GL camera of the last mjv_updateScene, averaged as mjr_render does.
+  const mjvGLCamera c = mjv_averageCamera(&scene_.camera[0], &scene_.camera[1]);
+  double right[3];
+  const double forward[3] = {c.forward[0], c.forward[1], c.forward[2]}, up[3] = {c.up[0], c.up[1], c.up[2]};
+  mju_cross(right, forward, up);
+  double v[3];
+  for (int i = 0; i < 3; ++i) v[i] = world[static_cast<size_t>(i)] - c.pos[i];
+  const double depth = mju_dot3(v, forward);
+  if (depth <= 0) return std::nullopt;
+  const double x = mju_dot3(v, right) * c.frustum_near / depth;
+  const double y = mju_dot3(v, up) * c.frustum_near / depth;
+  const double aspect = static_cast<double>(viewport.width) / viewport.height;
+  const double half_width = 0.5 * aspect * (c.frustum_top - c.frustum_bottom);
+  const double u = (x - (c.frustum_center - half_width)) / (2 * half_width);
+  const double w = (y - c.frustum_bottom) / (c.frustum_top - c.frustum_bottom);
+  const double column = viewport.left + u * viewport.width;
+  const double row_from_bottom = viewport.bottom + w * viewport.height;
+  return std::array<double, 2>{column, canvas_height_ - row_from_bottom};
+}
+
+}  // namespace ppcbed

@@ -1,0 +1,66 @@
+// MuJoCo's 3D scene of one run, drawn off-screen from trace samples: the renderer owns a copy
+// of the model (off-screen buffer sized to the video) and its own mjData, sets the joint to
+// x1/x2 and the reference marker (mocap body) to y_d, and runs the kinematics only. So the
+// same path draws a MuJoCo run and a reference-ODE run, and never touches the plant.
+// Needs a current OpenGL context (OsMesaContext) for its whole life.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <array>
+#include <optional>
+#include <string>
+
+#include "plant/mujoco_handles.h"
+#include "plant/mujoco_plant.h"
+#include "render/trace_feed.h"
+#include "run/scenario.h"
+
+namespace cv {
+class Mat;
+}
+
+namespace ppcbed {
+
+class SceneView {
+ public:
+  // `canvas_width`×`canvas_height`: the whole video frame (the off-screen buffer's size).
+  // Throws RenderError naming the model and the key (plant.joint, plant.reference_body,
+  // video.camera) when the model lacks what the scenario names, or when the off-screen buffer
+  // cannot be made.
+  SceneView(const mjModel& model, const std::string& model_label, const MujocoPlantBinding& binding,
+            const VideoScenario& video, int canvas_width, int canvas_height);
+  ~SceneView();
+  SceneView(const SceneView&) = delete;
+  SceneView& operator=(const SceneView&) = delete;
+
+  // Binds this view's off-screen buffer; DrawScene and ReadInto do it first.
+  void Bind();
+  // The scene in `viewport` (GL pixels, origin bottom left), with `caption` top left and
+  // `status` (if any) bottom left.
+  void DrawScene(const mjrRect& viewport, const VideoSample& sample, const std::string& caption,
+                 const std::string& status);
+  // Fills `rect` of a top-down BGR `canvas` (canvas size) from the off-screen buffer.
+  void ReadInto(const mjrRect& rect, cv::Mat* canvas);
+
+  // Where a world point appears in the last scene drawn in `viewport`: (column, row) of the
+  // canvas, rows counted from the top. Empty if it is behind the camera.
+  std::optional<std::array<double, 2>> Project(const std::array<double, 3>& world, const mjrRect& viewport) const;
+
+ private:
+  void PlaceCamera(const mjrRect& viewport);
+
+  ModelPtr model_;
+  DataPtr data_;
+  int canvas_height_;
+  int joint_ = -1, qpos_ = -1, qvel_ = -1, mocap_ = -1, camera_ = -1;
+  int joint2_qpos_ = -1;       // binding.joint2's qpos, turned to x3 / joint2_scale; -1: none
+  double joint2_scale_ = 1.0;
+  bool shadows_;
+  mjvScene scene_;
+  mjvCamera camera_state_;
+  mjvOption option_;
+  mjrContext context_;
+};
+
+}  // namespace ppcbed

@@ -1,0 +1,83 @@
+#include "render/side_by_side.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "render/plot_colours.h"
+#include "render/value_range.h"
+
+namespace ppcbed {
+namespace {
+
+const Rgb kLimitInk{0.1, 0.1, 0.1};
+
+FigureSeries Series(const TraceTable& trace, OutputRole role, const unsigned char (&bgr)[3], double width,
+                    bool dashed = false, double sign = 1) {
+  return {trace.Column(OutputRole::kTime), trace.Column(role), FromBgr(bgr), width, dashed, sign};
+}
+
+FigurePanel ErrorPanel(const SideBySideRun& run, double e_axis) {
+  const TraceTable& t = *run.trace;
+  FigurePanel p{run.label + ": <i>e</i> in ±<i>P</i>", -e_axis, e_axis, false, {}, {}};
+  p.legend = {{"<i>e</i>", FromBgr(PlotColours::kError)}};
+  if (t.Has(OutputRole::kFunnel)) {
+    for (double s : {1.0, -1.0}) p.series.push_back(Series(t, OutputRole::kFunnel, PlotColours::kFunnel, 1.0, false, s));
+    p.legend.push_back({"±<i>P</i>", FromBgr(PlotColours::kFunnel)});
+  }
+  if (t.Has(OutputRole::kFunnelIndex)) {
+    for (double s : {1.0, -1.0}) p.series.push_back(Series(t, OutputRole::kFunnelIndex, PlotColours::kIndex, 0.8, true, s));
+    p.legend.push_back({"±<i>p</i>", FromBgr(PlotColours::kIndex), true});
+  }
+  p.series.push_back(Series(t, OutputRole::kError, PlotColours::kError, 1.0));
+  if (!t.Has(OutputRole::kFunnel)) p.title = run.label + ": <i>e</i> (no funnel)";
+  return p;
+}
+
+FigurePanel InputPanel(const SideBySideRun& run, double u_axis, double input_limit, double t1) {
+  const TraceTable& t = *run.trace;
+  FigurePanel p{"<i>v</i> (commanded), <i>u</i> (applied)", -u_axis, u_axis, false, {}, {}};
+  p.legend = {{"<i>v</i>", FromBgr(PlotColours::kCommand)}, {"<i>u</i>", FromBgr(PlotColours::kApplied)}};
+  if (std::isfinite(input_limit)) {
+    for (double s : {1.0, -1.0}) p.series.push_back({{0, t1}, {s * input_limit, s * input_limit}, kLimitInk, 0.6, true});
+    p.legend.push_back({"±<i>ū</i>", kLimitInk, true});
+  }
+  p.series.push_back(Series(t, OutputRole::kCommand, PlotColours::kCommand, 0.8));
+  p.series.push_back(Series(t, OutputRole::kApplied, PlotColours::kApplied, 1.0));
+  return p;
+}
+
+}  // namespace
+
+GridFigure SideBySideFigure(const std::vector<SideBySideRun>& runs, double input_limit) {
+  GridFigure f;
+  f.columns = static_cast<int>(runs.size());
+  f.panel_height = 82;
+  double e_max = 1e-9, d_max = 1e-9, v_max = 1e-9;
+  bool any_delta = false;
+  for (const SideBySideRun& r : runs) {
+    e_max = std::max(e_max, MaxAbs(r.trace->Column(OutputRole::kError)));
+    v_max = std::max(v_max, MaxAbs(r.trace->Column(OutputRole::kApplied)));
+    if (r.trace->Has(OutputRole::kDecayRate)) {
+      any_delta = true;
+      d_max = std::max(d_max, MaxAbs(r.trace->Column(OutputRole::kDecayRate)));
+    }
+    f.t1 = std::max(f.t1, r.trace->Column(OutputRole::kTime).back());
+  }
+  const double u_axis = std::isfinite(input_limit) ? 1.5 * input_limit : 1.2 * v_max;
+  for (const SideBySideRun& r : runs) f.panels.push_back(ErrorPanel(r, 1.3 * e_max));
+  if (any_delta) {
+    for (const SideBySideRun& r : runs) {
+      FigurePanel p{"decay rate <i>δ</i>(<i>t</i>) [1/s]", 0, 1.15 * d_max, false, {}, {}};
+      if (r.trace->Has(OutputRole::kDecayRate)) {
+        p.series.push_back(Series(*r.trace, OutputRole::kDecayRate, PlotColours::kDelta, 1.0));
+      } else {
+        p.title = "no decay rate";
+      }
+      f.panels.push_back(p);
+    }
+  }
+  for (const SideBySideRun& r : runs) f.panels.push_back(InputPanel(r, u_axis, input_limit, f.t1));
+  return f;
+}
+
+}  // namespace ppcbed

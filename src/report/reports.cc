@@ -1,0 +1,148 @@
+#include "report/reports.h"
+
+#include <filesystem>
+#include <map>
+
+#include "base/csv.h"
+#include "base/output_file.h"
+#include "render/trace_plot.h"
+#include "report/html_report.h"
+#include "report/run_table.h"
+#include "run/summary_json.h"
+
+namespace ppcbed {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string Finish(const HtmlReport& report, const fs::path& dir) {
+  const std::string path = (dir / "report.html").string();
+  report.Write(path);
+  return path;
+}
+
+// Per controller, how many runs ended in each status (from sweep.csv).
+std::string StatusTable(const fs::path& csv_path) {
+  const CsvTable csv = ReadCsv(csv_path.string());
+  const size_t controller = csv.Column("controller"), status = csv.Column("status");
+  std::map<std::string, std::map<std::string, int>> counts;
+  std::map<std::string, int> statuses;
+  for (size_t r = 0; r < csv.rows.size(); ++r) {
+    ++counts[csv.rows[r][controller]][csv.rows[r][status]];
+    statuses[csv.rows[r][status]] = 0;
+  }
+  std::string md = "| controller | runs |";
+  std::string rule = "|---|---|";
+  for (const auto& [name, unused] : statuses) {
+    md += " " + name + " |";
+    rule += "---|";
+  }
+  md += "\n" + rule + "\n";
+  for (const auto& [name, by_status] : counts) {
+    int total = 0;
+    for (const auto& [s, n] : by_status) total += n;
+    md.append("| ").append(name).append(" | ").append(std::to_string(total)).append(" |");
+    for (const auto& [s, unused] : statuses) {
+      const auto it = by_status.find(s);
+      md.append(" ").append(std::to_string(it == by_status.end() ? 0 : it->second)).append(" |");
+    }
+    md += "\n";
+  }
+  return md;
+}
+
+// <dir>/plot.svg, for a run with at least one row; whether it was written.
+bool WritePlotSvg(const fs::path& dir) {
+  if (ReadJsonFile((dir / "summary.json").string()).value("control_updates", 0L) == 0) return false;
+  RunPlotOptions svg;
+  svg.format = FigureFormat::kSvg;
+  PlotRun(dir.string(), (dir / "plot.svg").string(), svg);
+  return true;
+}
+
+}  // namespace
+
+std::string WriteRunReport(const std::string& run_dir) {
+  const fs::path dir(run_dir);
+  const Json summary = ReadJsonFile((dir / "summary.json").string());
+  const bool has_rows = WritePlotSvg(dir);
+  HtmlReport report("ppcbed run: " + summary.value("controller", "?") + " on " +
+                        fs::path(summary.value("scenario", "")).filename().string(),
+                    "ppcbed run " + summary.value("scenario", "") + " → " + run_dir);
+  report.Markdown(RunTable({run_dir}));
+  if (has_rows) {
+    report.Figure((dir / "plot.svg").string(), "The error in its funnel, on a log scale, the decay rate and the inputs.");
+  } else {
+    report.Markdown("The run ended before its first control update: there is nothing to plot.");
+  }
+  if (fs::exists(dir / "video.mp4")) report.Video((dir / "video.mp4").string(), "The run: scene and live plots.");
+  report.TextFile("resolved scenario (repeats the run exactly)", (dir / "scenario.resolved.yaml").string());
+  report.TextFile("summary.json", (dir / "summary.json").string());
+  return Finish(report, dir);
+}
+
+std::string WriteCompareReport(const std::string& out_dir, const std::vector<std::string>& run_dirs,
+                               const std::vector<std::string>& labels) {
+  const fs::path out(out_dir);
+  HtmlReport report("ppcbed compare", "ppcbed compare → " + out_dir);
+  report.Markdown(RunTable(run_dirs));
+  if (fs::exists(out / "compare.svg")) {
+    report.Figure((out / "compare.svg").string(), "The runs side by side on shared axes.");
+  }
+  if (fs::exists(out / "video.mp4")) report.Video((out / "video.mp4").string(), "The runs side by side.");
+  for (size_t i = 0; i < run_dirs.size(); ++i) {
+    const fs::path dir(run_dirs[i]);
+    if (WritePlotSvg(dir)) {
+      report.Figure((dir / "plot.svg").string(), labels[i] + ": the error in its funnel, on a log scale, δ and the inputs.");
+    }
+    report.TextFile("resolved scenario of " + labels[i], (dir / "scenario.resolved.yaml").string());
+  }
+  return Finish(report, out);
+}
+
+std::string WriteSweepReport(const std::string& out_dir) {
+  const fs::path out(out_dir);
+  const Json manifest = ReadJsonFile((out / "sweep.json").string());
+  HtmlReport report("ppcbed sweep", "ppcbed sweep " + manifest.value("scenario", "") + " → " + out_dir);
+  std::string md = "Grid:";
+  for (const auto& axis : manifest["grid"]["axes"]) md += " `" + axis.value("key", "") + "`";
+  md += "; " + std::to_string(manifest.value("rows", 0L)) + " runs.\n\n" + StatusTable(out / "sweep.csv");
+  report.Markdown(md);
+  for (const auto& map : manifest["heat_maps"]) {
+    const fs::path path(map.get<std::string>());
+    if (path.extension() == ".svg") report.Figure(path.string(), "Heat map: " + path.stem().string() + ".");
+  }
+  report.TextFile("sweep.json", (out / "sweep.json").string());
+  return Finish(report, out);
+}
+
+std::string WritePaperReport(const std::string& out_dir, const std::string& paper_md,
+                             const std::vector<PaperFigure>& figures) {
+  const fs::path out(out_dir);
+  HtmlReport report("ppcbed paper", "ppcbed paper → " + out_dir);
+  report.Heading("Figures");
+  for (const PaperFigure& f : figures) report.Figure((out / (f.id + ".svg")).string(), f.id + ": " + f.caption);
+  report.Markdown(paper_md);
+  report.Heading("Resolved scenarios of the figures' runs");
+  for (const PaperFigure& f : figures) {
+    for (const auto& id : f.runs) {
+      report.TextFile(f.id + ": " + id, (out / "runs" / id / "scenario.resolved.yaml").string());
+    }
+  }
+  return Finish(report, out);
+}
+
+std::string WriteLeagueReport(const std::string& out_dir, const std::string& league_md,
+                              const std::vector<std::string>& tasks) {
+  const fs::path out(out_dir);
+  HtmlReport report("ppcbed league", "ppcbed league → " + out_dir);
+  report.Markdown(league_md);
+  report.Heading("Run status per task");
+  for (const auto& task : tasks) {
+    const fs::path map = out / task / "heatmap_status.svg";
+    if (fs::exists(map)) report.Figure(map.string(), task + ": how each run ended.");
+  }
+  return Finish(report, out);
+}
+
+}  // namespace ppcbed

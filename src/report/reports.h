@@ -1,0 +1,33 @@
+// The report.html of each kind of result (html_report.h), from the files the command wrote.
+// Each returns the report's path. Throw InputError naming a file they cannot read, IoError
+// naming one they cannot write.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "report/paper_figures.h"
+
+namespace ppcbed {
+
+// `run`: the summary table, the run plot (plot.svg, written here), the video if any, the
+// resolved scenario and summary.json.
+std::string WriteRunReport(const std::string& run_dir);
+
+// `compare`: compare.md's table, compare.svg, the video if any, each run's resolved scenario.
+std::string WriteCompareReport(const std::string& out_dir, const std::vector<std::string>& run_dirs,
+                               const std::vector<std::string>& labels);
+
+// `sweep`: what was swept, the runs' statuses per controller and the heat maps.
+std::string WriteSweepReport(const std::string& out_dir);
+
+// `paper`: paper.md (runs, scans, engines, claims with their verdicts and numbers, ablations)
+// and fig1 … fig4 with their captions.
+std::string WritePaperReport(const std::string& out_dir, const std::string& paper_md,
+                             const std::vector<PaperFigure>& figures);
+
+// `league`: league.md and each task's status heat map.
+std::string WriteLeagueReport(const std::string& out_dir, const std::string& league_md,
+                              const std::vector<std::string>& tasks);
+
+}  // namespace ppcbed

@@ -1,0 +1,174 @@
+#include "study/league/league_table.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "base/input_error.h"
+#include "base/number_format.h"
+
+namespace ppcbed {
+namespace {
+
+double Median(std::vector<double> v) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const size_t m = v.size() / 2;
+  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+}
+
+double Worst(const std::vector<double>& v) { return v.empty() ? NAN : *std::max_element(v.begin(), v.end()); }
+
+struct Samples {
+  long runs = 0, kept = 0, invalid = 0;
+  std::vector<double> e_over_rho, iae, u_squared, chattering;
+};
+
+void AddNumber(const std::string& field, std::vector<double>* to) {
+  if (!field.empty()) to->push_back(std::stod(field));
+}
+
+// Best first: kept share, then median max |e|/ρ, then median IAE (NaN last), then the name.
+bool Better(const Standing& a, const Standing& b) {
+  if (a.kept_share != b.kept_share) return a.kept_share > b.kept_share;
+  auto less = [](double x, double y) { return std::isnan(y) ? !std::isnan(x) : (!std::isnan(x) && x < y); };
+  if (a.median_e_over_rho != b.median_e_over_rho) return less(a.median_e_over_rho, b.median_e_over_rho);
+  if (a.median_iae != b.median_iae) return less(a.median_iae, b.median_iae);
+  return a.controller < b.controller;
+}
+
+std::string Cell(double x, int digits) { return std::isfinite(x) ? FormatFixed(x, digits) : "–"; }
+
+}  // namespace
+
+std::vector<Standing> TaskStandings(const CsvTable& sweep) {
+  const size_t controller = sweep.Column("controller"), status = sweep.Column("status");
+  const size_t kept = sweep.Column("spec_kept"), ratio = sweep.Column("max_e_over_rho");
+  const size_t iae = sweep.Column("iae"), u2 = sweep.Column("u_squared_integral");
+  const size_t chattering = sweep.Column("chattering");
+  std::vector<std::string> order;  // controllers in the order of their first row
+  std::map<std::string, Samples> by;
+  for (const auto& row : sweep.rows) {
+    const std::string& name = row[controller];
+    if (!by.count(name)) order.push_back(name);
+    Samples& s = by[name];
+    ++s.runs;
+    if (row[status] == "invalid") {
+      ++s.invalid;
+      continue;
+    }
+    if (row[kept] == "true") ++s.kept;
+    AddNumber(row[ratio], &s.e_over_rho);
+    AddNumber(row[iae], &s.iae);
+    AddNumber(row[u2], &s.u_squared);
+    AddNumber(row[chattering], &s.chattering);
+  }
+  std::vector<Standing> standings;
+  for (const auto& name : order) {
+    const Samples& s = by[name];
+    Standing st;
+    st.controller = name;
+    st.runs = s.runs;
+    st.kept = s.kept;
+    st.invalid = s.invalid;
+    st.kept_share = s.runs > 0 ? static_cast<double>(s.kept) / s.runs : 0.0;
+    st.median_e_over_rho = Median(s.e_over_rho);
+    st.worst_e_over_rho = Worst(s.e_over_rho);
+    st.median_iae = Median(s.iae);
+    st.median_u_squared = Median(s.u_squared);
+    st.median_chattering = Median(s.chattering);
+    standings.push_back(st);
+  }
+  std::sort(standings.begin(), standings.end(), Better);
+  for (size_t i = 0; i < standings.size(); ++i) standings[i].rank = static_cast<int>(i + 1);
+  return standings;
+}
+
+namespace {
+
+struct Overall {
+  std::string controller;
+  double mean_kept = 0.0, mean_rank = 0.0;
+  int tasks = 0;
+};
+
+std::vector<Overall> OverallStandings(const std::vector<TaskResult>& results) {
+  std::map<std::string, Overall> by;
+  std::vector<std::string> order;
+  for (const auto& r : results) {
+    for (const auto& s : r.standings) {
+      if (!by.count(s.controller)) order.push_back(s.controller);
+      Overall& o = by[s.controller];
+      o.controller = s.controller;
+      o.mean_kept += s.kept_share;
+      o.mean_rank += s.rank;
+      ++o.tasks;
+    }
+  }
+  std::vector<Overall> overall;
+  for (const auto& name : order) {
+    Overall o = by[name];
+    o.mean_kept /= o.tasks;
+    o.mean_rank /= o.tasks;
+    overall.push_back(o);
+  }
+  std::sort(overall.begin(), overall.end(), [](const Overall& a, const Overall& b) {
+    if (a.mean_kept != b.mean_kept) return a.mean_kept > b.mean_kept;
+    if (a.mean_rank != b.mean_rank) return a.mean_rank < b.mean_rank;
+    return a.controller < b.controller;
+  });
+  return overall;
+}
+
+}  // namespace
+
+std::string LeagueMarkdown(const LeagueSuite& suite, const std::vector<TaskResult>& results) {
+  std::string md = "# League: " + suite.path + "\n\nRule for every controller's parameters: " + suite.rule + "\n";
+  for (const auto& r : results) {
+    md += "\n## " + r.task.name + "\n\n`" + r.task.scenario + "`";
+    for (const auto& s : r.task.sets) md += " `--set " + s + "`";
+    md += "; grid";
+    for (const auto& g : r.task.grid) md += " `" + g + "`";
+    md += "\n\n| rank | controller | spec kept | max \\|e\\|/ρ median | worst | IAE median [x1·s] | ∫u² median | "
+          "chattering median [1/s] | invalid |\n|---|---|---|---|---|---|---|---|---|\n";
+    for (const auto& s : r.standings) {
+      md += "| " + std::to_string(s.rank) + " | " + s.controller + " | " + std::to_string(s.kept) + "/" +
+            std::to_string(s.runs) + " | " + Cell(s.median_e_over_rho, 3) + " | " + Cell(s.worst_e_over_rho, 3) +
+            " | " + Cell(s.median_iae, 4) + " | " + Cell(s.median_u_squared, 1) + " | " + Cell(s.median_chattering, 2) +
+            " | " + std::to_string(s.invalid) + " |\n";
+    }
+  }
+  md += "\n## Over all tasks\n\n| rank | controller | mean share kept | mean rank | tasks |\n|---|---|---|---|---|\n";
+  int rank = 0;
+  for (const auto& o : OverallStandings(results)) {
+    md += "| " + std::to_string(++rank) + " | " + o.controller + " | " + Cell(o.mean_kept, 3) + " | " +
+          Cell(o.mean_rank, 2) + " | " + std::to_string(o.tasks) + " |\n";
+  }
+  return md;
+}
+
+Json LeagueJson(const LeagueSuite& suite, const std::vector<TaskResult>& results) {
+  Json tasks = Json::array();
+  for (const auto& r : results) {
+    Json standings = Json::array();
+    for (const auto& s : r.standings) {
+      standings.push_back({{"rank", s.rank}, {"controller", s.controller}, {"runs", s.runs}, {"kept", s.kept},
+                           {"invalid", s.invalid}, {"kept_share", s.kept_share},
+                           {"median_max_e_over_rho", JsonNumber(s.median_e_over_rho)},
+                           {"worst_max_e_over_rho", JsonNumber(s.worst_e_over_rho)},
+                           {"median_iae", JsonNumber(s.median_iae)},
+                           {"median_u_squared_integral", JsonNumber(s.median_u_squared)},
+                           {"median_chattering", JsonNumber(s.median_chattering)}});
+    }
+    tasks.push_back({{"name", r.task.name}, {"scenario", r.task.scenario}, {"sets", r.task.sets},
+                     {"grid", r.task.grid}, {"folder", r.task.name}, {"standings", standings}});
+  }
+  Json overall = Json::array();
+  for (const auto& o : OverallStandings(results)) {
+    overall.push_back({{"controller", o.controller}, {"mean_kept_share", o.mean_kept}, {"mean_rank", o.mean_rank},
+                       {"tasks", o.tasks}});
+  }
+  return {{"suite", suite.path}, {"rule", suite.rule}, {"tasks", tasks}, {"overall", overall}};
+}
+
+}  // namespace ppcbed

@@ -1,0 +1,40 @@
+// A league's verdicts from its tasks' sweep.csv files: per task and controller the share of
+// runs that kept the task's spec, medians and worst cases of the yardstick's metrics, and a
+// ranking; then a ranking over all tasks. Computed from the rows alone, so league.md and
+// league.json are byte-identical for any thread count and sharding whenever the rows are.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "base/csv.h"
+#include "run/summary_json.h"
+#include "study/league/league_suite.h"
+
+namespace ppcbed {
+
+struct Standing {
+  std::string controller;
+  long runs = 0, kept = 0, invalid = 0;
+  double kept_share = 0.0;
+  // Over the runs with a value (invalid points have none); NaN when there is none.
+  double median_e_over_rho = 0.0, worst_e_over_rho = 0.0;
+  double median_iae = 0.0, median_u_squared = 0.0, median_chattering = 0.0;
+  int rank = 0;  // 1 = best: the most runs kept, then the smallest median max |e|/ρ, then IAE
+};
+
+// One standing per controller of `sweep` (a task's sweep.csv), ranked. Throws InputError
+// naming the file and the column when a column is missing.
+std::vector<Standing> TaskStandings(const CsvTable& sweep);
+
+struct TaskResult {
+  LeagueTask task;
+  std::vector<Standing> standings;
+};
+
+// league.md: the rule, a table per task, and the ranking over all tasks by the mean share kept
+// (then the mean rank).
+std::string LeagueMarkdown(const LeagueSuite& suite, const std::vector<TaskResult>& results);
+Json LeagueJson(const LeagueSuite& suite, const std::vector<TaskResult>& results);
+
+}  // namespace ppcbed

@@ -1,0 +1,32 @@
+// Runs one or more prepared runs into their folders at once, and with a video, renders them
+// side by side into one MP4 while they simulate (render/video_recorder.h): `run --video` and
+// `compare`. A single run without a video is run_folder.h's ExecuteRun.
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "render/video_recorder.h"
+#include "run/run_folder.h"
+
+namespace ppcbed {
+
+struct VideoRequest {
+  std::string path;  // the MP4 file
+  std::function<void(long, long)> progress;
+};
+
+// Runs each of `runs` on its own thread into `out_dirs[i]`; with `video`, renders them side
+// by side into one MP4 while they simulate (the GL context exists only then) and fills
+// `video_result`. A stop request ends the runs and the video (playable, frames so far); a
+// run whose simulation had finished before the video was stopped is summarised as
+// interrupted. Throws RenderError before anything runs when the video cannot be set up,
+// IoError on a write failure.
+std::vector<RunReport> ExecuteRuns(std::vector<PreparedRun>& runs, const std::vector<std::string>& out_dirs,
+                                   const std::atomic<bool>* stop, const VideoRequest* video,
+                                   std::optional<VideoResult>* video_result);
+
+}  // namespace ppcbed
