@@ -9,7 +9,7 @@ target_compile_definitions(stepping_bench PRIVATE PPCBED_SOURCE_DIR="${PROJECT_S
 target_compile_options(stepping_bench PRIVATE ${PPCBED_WARNINGS})
 
 add_executable(sweep_bench sweep_bench.cc)
-target_link_libraries(sweep_bench PRIVATE ppcbed_cli)
+target_link_libraries(sweep_bench PRIVATE ppcbed_study)
 target_compile_definitions(sweep_bench PRIVATE PPCBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(sweep_bench PRIVATE ${PPCBED_WARNINGS})
 

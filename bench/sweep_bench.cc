@@ -15,8 +15,8 @@
 #include <sstream>
 #include <string>
 
-#include "cli/sweep_command.h"
 #include "plant/mujoco_error.h"
+#include "study/sweep/sweep.h"
 
 namespace {
 
@@ -37,14 +37,10 @@ double Sweep(const std::string& scenario, std::vector<std::string> grids, std::v
   o.sets = std::move(sets);
   o.controllers = std::move(controllers);
   o.threads = threads;
-  o.progress = false;
   o.force = true;
   o.out_dir = (fs::temp_directory_path() / ("ppcbed_sweep_bench_" + name)).string();
   const auto start = Clock::now();
-  std::ostringstream quiet;  // the sweep's own report is not the benchmark's
-  std::streambuf* saved = std::cout.rdbuf(quiet.rdbuf());
   ppcbed::RunSweep(o);
-  std::cout.rdbuf(saved);
   const double wall = std::chrono::duration<double>(Clock::now() - start).count();
   fs::remove_all(o.out_dir);
   *runs = 1;

@@ -59,21 +59,23 @@ ppcbed_library(run
 
 add_subdirectory(render)
 
-# The studies: several runs at once with a video, sweeps, leagues and the paper.
+# The studies as library calls, each taking typed options and a StudyObserver and returning a
+# typed outcome: sweeps and their merge, leagues, the paper, comparisons; several runs at once
+# with a video.
 ppcbed_library(study
   SOURCES
-    study/run_execution.cc
-    study/sweep/ordered_row_writer.cc study/sweep/sweep_controllers.cc study/sweep/sweep_grid.cc
-    study/sweep/sweep_rows.cc
-    study/league/league_suite.cc study/league/league_table.cc
-    study/paper/paper_ablations.cc study/paper/paper_claims.cc study/paper/paper_runner.cc
+    study/compare.cc study/run_execution.cc study/run_table.cc
+    study/sweep/ordered_row_writer.cc study/sweep/sweep.cc study/sweep/sweep_controllers.cc
+    study/sweep/sweep_grid.cc study/sweep/sweep_heat_maps.cc study/sweep/sweep_merge.cc study/sweep/sweep_rows.cc
+    study/league/league.cc study/league/league_suite.cc study/league/league_table.cc
+    study/paper/paper.cc study/paper/paper_ablations.cc study/paper/paper_claims.cc study/paper/paper_figures.cc
+    study/paper/paper_runner.cc
   PUBLIC ppcbed_render)
 
-# The reports of each kind of result: report.html, the run table, heat maps, the paper's figures.
+# The report.html of each kind of result, from the files a run or a study wrote.
 ppcbed_library(report
   SOURCES
-    report/html_report.cc report/markdown_html.cc report/paper_figures.cc report/reports.cc
-    report/run_table.cc report/sweep_heat_maps.cc
+    report/html_report.cc report/markdown_html.cc report/reports.cc
   PUBLIC ppcbed_study)
 
 # The whole library, what other projects link: find_package(ppcbed) → ppcbed::ppcbed.

@@ -79,6 +79,13 @@ ppcbed_test(render_tests ppcbed_render
   render/scene_view_test.cc
   render/envelope_plots_test.cc
 )
+ppcbed_test(study_tests ppcbed_study
+  study/study_observer_test.cc
+  study/sweep_test.cc
+  study/league_test.cc
+  study/documented_keys_test.cc
+)
+target_link_libraries(study_tests PRIVATE PkgConfig::PANGOCAIRO)  # png_pixels.h
 if(PPCBED_WITH_CLI)
   ppcbed_test(cli_tests ppcbed_cli
     cli/bad_input_corpus_test.cc
@@ -87,8 +94,6 @@ if(PPCBED_WITH_CLI)
     cli/figure_test.cc
     cli/report_test.cc
     cli/run_failures_test.cc
-    cli/sweep_test.cc
-    cli/league_test.cc
   )
   target_include_directories(cli_tests SYSTEM PRIVATE ${OPENCV_INCLUDE_DIR})
   target_link_libraries(cli_tests PRIVATE PkgConfig::PANGOCAIRO)  # png_pixels.h

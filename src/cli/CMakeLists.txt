@@ -4,9 +4,9 @@
 find_package(CLI11 REQUIRED)
 ppcbed_library(cli
   SOURCES
-    cache_command.cc cli_app.cc compare_command.cc exit_codes.cc league_command.cc list_command.cc
-    paper_command.cc plot_command.cc progress_bar.cc run_command.cc stop_signal.cc sweep_command.cc
-    sweep_merge_command.cc table_command.cc video_flags.cc
+    cache_command.cc cli_app.cc compare_command.cc console_observer.cc exit_codes.cc league_command.cc
+    list_command.cc paper_command.cc plot_command.cc progress_bar.cc run_command.cc stop_signal.cc
+    sweep_command.cc table_command.cc video_flags.cc
   PUBLIC ppcbed_report
   PRIVATE CLI11::CLI11)
 target_compile_definitions(ppcbed_cli PRIVATE PPCBED_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,434 +1,37 @@
-#include "cli/sweep_command.h"
-
+// `ppcbed sweep` and `ppcbed sweep-merge`: flags → SweepOptions → RunSweep or MergeSweeps
+// (study/sweep/sweep.h) → the printout and, for a whole sweep, report.html.
 #include <CLI/CLI.hpp>
 
-#include <algorithm>
-#include <chrono>
-#include <cmath>
-#include <condition_variable>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <map>
 #include <memory>
-#include <mutex>
-#include <set>
-#include <sstream>
-#include <string_view>
-#include <thread>
 
-#include "base/config_error.h"
-#include "base/io_error.h"
-#include "base/number_format.h"
-#include "base/output_file.h"
-#include "cli/progress_bar.h"
-#include "cli/stop_signal.h"
+#include "cli/console_observer.h"
+#include "cli/exit_codes.h"
+#include "cli/printouts.h"
 #include "cli/subcommands.h"
-#include "plant/mujoco_error.h"
 #include "report/reports.h"
-#include "report/sweep_heat_maps.h"
-#include "run/folder_lock.h"
-#include "run/prepared_run.h"
-#include "run/run_folder.h"
-#include "run/summary_json.h"
-#include "study/sweep/ordered_row_writer.h"
-#include "study/sweep/sweep_controllers.h"
-#include "study/sweep/sweep_rows.h"
+#include "study/sweep/sweep.h"
+#include "study/sweep/sweep_grid.h"
 
 namespace ppcbed {
-namespace fs = std::filesystem;
 
 namespace {
 
-// What a sweep runs: the grid (controllers × axes), its shard, and each point's overrides.
-struct SweepPlan {
-  SweepPlan(const SweepOptions& o, std::vector<GridAxis> axes)
-      : options(o), controllers(ResolveControllers(o.scenario, o.controllers)),
-        grid(std::move(axes), static_cast<int>(controllers.size())), shard(ParseShard(o.shard)) {}
-
-  std::vector<std::string> SetsFor(const GridPoint& p) const {
-    std::vector<std::string> sets = options.sets;
-    const ControllerChoice& c = controllers[static_cast<size_t>(p.controller)];
-    sets.insert(sets.end(), c.sets.begin(), c.sets.end());
-    const std::vector<std::string> grid_sets = grid.Assignments(p);
-    sets.insert(sets.end(), grid_sets.begin(), grid_sets.end());
-    return sets;
-  }
-  const ControllerChoice& ControllerOf(const GridPoint& p) const { return controllers[static_cast<size_t>(p.controller)]; }
-  // Each controller's first grid point, resolved (every default filled in): what --resume
-  // compares, so rows made with other settings are never continued under these.
-  std::vector<std::string> resolved_first_points;
-
-  Json GridJson() const {
-    Json axes = Json::array();
-    for (const auto& axis : grid.axes()) axes.push_back({{"key", axis.key}, {"values", axis.values}});
-    Json names = Json::array();
-    for (const auto& c : controllers) names.push_back({{"name", c.label}, {"scenario", c.scenario}, {"sets", c.sets}});
-    return {{"axes", axes}, {"controllers", names}, {"size", grid.size()}};
-  }
-
-  const SweepOptions& options;
-  std::vector<ControllerChoice> controllers;
-  SweepGrid grid;
-  Shard shard;
-};
-
-// Axes in order; a key given twice would make two columns and silently ignore the first axis.
-std::vector<GridAxis> ParseAxes(const std::vector<std::string>& grids) {
-  std::vector<GridAxis> axes;
-  for (const auto& g : grids) {
-    axes.push_back(ParseGridAxis(g));
-    for (size_t a = 0; a + 1 < axes.size(); ++a) {
-      if (axes[a].key == axes.back().key) {
-        throw ConfigError("--grid " + g + ": the key " + axes.back().key +
-                          " has an axis already; give all its values in one --grid");
-      }
-    }
-  }
-  return axes;
-}
-
-// Work stated up front: runs per shard (each keeps a row and sweep.json an entry) and threads.
-constexpr double kMaxRunsPerShard = 1e6;
-constexpr int kMaxThreadsPerCore = 8;
-
-void RequireBoundedSweep(const SweepOptions& o, const SweepPlan& plan) {
-  const double runs = static_cast<double>(plan.grid.size()) / plan.shard.count;
-  if (runs > kMaxRunsPerShard) {
-    throw ConfigError("--grid: " + FormatCount(std::ceil(runs)) + " runs in this shard (grid points × controllers" +
-                      (plan.shard.count > 1 ? " / shards" : "") + "), more than the limit of " +
-                      FormatCount(kMaxRunsPerShard) + "; split the sweep with --shard i/N or coarsen an axis");
-  }
-  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  if (o.threads > kMaxThreadsPerCore * cores) {
-    throw ConfigError("--threads " + std::to_string(o.threads) + ": more than " + std::to_string(kMaxThreadsPerCore) +
-                      " per core on this machine (" + std::to_string(cores) + " cores); runs are CPU-bound, "
-                      "so more threads only add memory");
-  }
-}
-
-// Two scenario files whose controllers share a name (sappc on two plants) are labelled by their
-// file names instead: sweep.csv and the heat maps must tell them apart.
-void LabelApart(std::vector<ControllerChoice>* controllers) {
-  for (auto& c : *controllers) {
-    const auto same = std::count_if(controllers->begin(), controllers->end(),
-                                    [&](const ControllerChoice& o) { return o.label == c.label; });
-    if (same > 1 && c.sets.empty()) c.label = fs::path(c.scenario).stem().string();
-  }
-  for (size_t a = 0; a < controllers->size(); ++a) {
-    for (size_t b = a + 1; b < controllers->size(); ++b) {
-      if ((*controllers)[a].label == (*controllers)[b].label) {
-        throw ConfigError("--controllers: two controllers would both be labelled '" + (*controllers)[a].label + "' (" +
-                          (*controllers)[a].scenario + ", " + (*controllers)[b].scenario + ")");
-      }
-    }
-  }
-}
-
-// The first point of each controller must prepare: a bad base scenario or grid key fails here,
-// before any row is written. Names the controllers their scenarios leave unnamed.
-void CheckFirstPoints(SweepPlan* plan, ModelCache* cache) {
-  const long cells = plan->grid.size() / static_cast<long>(plan->controllers.size());
-  for (size_t c = 0; c < plan->controllers.size(); ++c) {
-    const PreparedRun first =
-        PrepareRun(plan->controllers[c].scenario, plan->SetsFor(plan->grid.Point(static_cast<long>(c) * cells)), cache);
-    if (plan->controllers[c].label.empty()) plan->controllers[c].label = first.controller_name;
-    const size_t body = first.resolved_yaml.find('\n');  // after the comment naming the file
-    plan->resolved_first_points.push_back(first.resolved_yaml.substr(body + 1));
-  }
-  LabelApart(&plan->controllers);
-}
-
-// The rows an earlier call left in sweep.csv (--resume), after checking they are this sweep's.
-struct PreviousRows {
-  std::set<long> done;
-  bool in_order = true;
-};
-
-// The first line where two resolved scenarios differ, as "line N: 'a' → 'b'".
-std::string FirstDifference(const std::string& a, const std::string& b) {
-  std::istringstream in_a(a), in_b(b);
-  std::string line_a, line_b;
-  for (int line = 1;; ++line) {
-    const bool more_a = static_cast<bool>(std::getline(in_a, line_a)), more_b = static_cast<bool>(std::getline(in_b, line_b));
-    if (!more_a && !more_b) return "";
-    if (!more_a) line_a.clear();
-    if (!more_b) line_b.clear();
-    if (line_a != line_b) return "line " + std::to_string(line) + ": '" + line_a + "' → '" + line_b + "'";
-  }
-}
-
-// A sweep stopped while writing (disk full, kill) may end in a partial row: cut the file back
-// to its last complete row, so no row is glued to the next. True when it cut something.
-// Reads backwards from the end in blocks: a sweep.csv can be hundreds of MB.
-bool CutBackToLastCompleteRow(const fs::path& csv_path) {
-  std::error_code error;
-  const std::uintmax_t size = fs::file_size(csv_path, error);
-  if (error || size == 0) return false;
-  std::ifstream in(csv_path, std::ios::binary);
-  std::string block(64 * 1024, '\0');
-  std::uintmax_t keep = 0, end = size;
-  for (bool last_byte = true; end > 0 && keep == 0;) {
-    const std::uintmax_t start = end > block.size() ? end - block.size() : 0;
-    in.seekg(static_cast<std::streamoff>(start));
-    in.read(block.data(), static_cast<std::streamsize>(end - start));
-    const size_t newline = std::string_view(block.data(), end - start).rfind('\n');
-    if (last_byte && newline == end - start - 1) return false;  // ends with a complete row
-    last_byte = false;
-    if (newline != std::string_view::npos) keep = start + newline + 1;
-    end = start;
-  }
-  fs::resize_file(csv_path, keep, error);  // keep = 0 when no row is complete; best effort
-  return !error;
-}
-
-PreviousRows ResumeRows(const SweepPlan& plan, const fs::path& out) {
-  const fs::path csv_path = out / "sweep.csv";
-  if (CutBackToLastCompleteRow(csv_path)) {
-    std::cerr << "ppcbed sweep --resume: dropped a truncated last row of " << csv_path.string() << "\n";
-  }
-  if (!fs::exists(out / "sweep.json")) {
-    throw InputError("--resume: '" + csv_path.string() + "' has no sweep.json beside it, so the settings its rows were "
-                     "made with are unknown; pass --force to start over");
-  }
-  {
-    const Json manifest = ReadJsonFile((out / "sweep.json").string());
-    if (manifest["grid"] != plan.GridJson() || manifest["shard"] != plan.options.shard) {
-      throw InputError("--resume: '" + plan.options.out_dir + "' holds a different grid, controllers or shard");
-    }
-    const Json& before = manifest["resolved_first_points"];
-    for (size_t c = 0; before.is_array() && c < before.size() && c < plan.resolved_first_points.size(); ++c) {
-      const std::string difference = FirstDifference(before[c].get<std::string>(), plan.resolved_first_points[c]);
-      if (!difference.empty()) {
-        throw InputError("--resume: the rows in '" + csv_path.string() + "' were made with other settings (" +
-                         plan.controllers[c].label + ", resolved scenario " + difference +
-                         "); resume with the same scenario and --set, or pass --force to start over");
-      }
-    }
-  }
-  PreviousRows rows;
-  std::error_code error;
-  if (fs::file_size(csv_path, error) == 0 && !error) return rows;  // killed before its header was written
-  const CsvTable previous = ReadCsv(csv_path.string());
-  if (CsvLine(previous.header) != SweepHeader(plan.grid)) {
-    throw InputError("--resume: '" + csv_path.string() + "' was written by a different sweep (columns differ)");
-  }
-  long last = -1;
-  for (size_t r = 0; r < previous.rows.size(); ++r) {
-    const long index = SweepRowIndex(previous, r);
-    if (index < last) rows.in_order = false;
-    last = index;
-    rows.done.insert(index);
-  }
-  return rows;
-}
-
-PreviousRows ClaimSweepFolder(const SweepPlan& plan, const fs::path& out) {
-  const SweepOptions& o = plan.options;
-  if (o.resume && fs::exists(out / "sweep.csv")) {
-    HoldFolderLock(o.out_dir);
-    return ResumeRows(plan, out);
-  }
-  if (o.force) {  // everything the replaced sweep wrote goes, not only its rows
-    ClaimOutputFolder(o.out_dir, {}, false, "a sweep");
-    RemoveSweepFiles(o.out_dir);
-  }
-  ClaimOutputFolder(o.out_dir, {"sweep.csv", "sweep.json"}, false, "a sweep",
-                    "pass --resume to continue it or --force to replace it");
-  return {};
-}
-
-// One grid point's row, and its status word.
-std::pair<std::string, std::string> RunPoint(const SweepPlan& plan, const GridPoint& point, ModelCache* cache,
-                                             bool* interrupted) {
-  const ControllerChoice& controller = plan.ControllerOf(point);
-  const std::string prefix = SweepRowPrefix(plan.grid, point, controller.label);
-  try {
-    PreparedRun run = PrepareRun(controller.scenario, plan.SetsFor(point), cache);
-    const RunMetrics m = SimulatePrepared(run, nullptr, plan.options.stop);
-    if (m.status == RunStatus::kInterrupted) {
-      *interrupted = true;  // an unfinished run is not a data point
-      return {};
-    }
-    return {prefix + "," + SweepMetrics(m), ToString(m.status)};
-  } catch (const ConfigError& error) {
-    return {prefix + "," + SweepInvalid(error.what()), "invalid"};
-  } catch (const MujocoError& error) {
-    return {prefix + "," + SweepInvalid(error.what()), "invalid"};
-  }
-}
-
-struct PoolResult {
-  std::map<std::string, long> counts;  // rows by status
-  bool interrupted = false;
-  int threads = 0;
-};
-
-// Runs `todo` on a thread pool, rows to `writer` in order, a progress bar on stderr.
-PoolResult RunPool(const SweepPlan& plan, const std::vector<long>& todo, ModelCache* cache, OrderedRowWriter* writer) {
-  const SweepOptions& o = plan.options;
-  PoolResult result;
-  std::atomic<size_t> next{0};
-  std::atomic<long> finished{0};
-  std::atomic<bool> interrupted{false};
-  std::mutex mutex;
-  std::condition_variable progress_changed;
-  std::exception_ptr failure;
-  int workers_done = 0;
-  auto worker = [&] {
-    try {
-      for (size_t position = next++; position < todo.size(); position = next++) {
-        bool stopped = o.stop != nullptr && o.stop->load();
-        const auto [row, status] = stopped ? std::pair<std::string, std::string>() : RunPoint(plan, plan.grid.Point(todo[position]), cache, &stopped);
-        if (stopped) {
-          interrupted = true;
-          break;
-        }
-        writer->Put(position, row);
-        std::lock_guard<std::mutex> lock(mutex);
-        ++result.counts[status];
-        ++finished;
-        progress_changed.notify_one();
-      }
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(mutex);
-      if (!failure) failure = std::current_exception();
-      interrupted = true;
-    }
-    std::lock_guard<std::mutex> lock(mutex);
-    ++workers_done;
-    progress_changed.notify_one();
-  };
-  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  int threads = o.threads > 0 ? o.threads : cores;
-  result.threads = static_cast<int>(std::min<size_t>(static_cast<size_t>(threads), std::max<size_t>(1, todo.size())));
-  std::vector<std::thread> pool;
-  for (int t = 0; t < result.threads; ++t) pool.emplace_back(worker);
-  {
-    ProgressBar progress("runs", o.progress);
-    std::unique_lock<std::mutex> lock(mutex);
-    while (workers_done < result.threads) {
-      progress_changed.wait_for(lock, std::chrono::milliseconds(200));
-      progress.Update(finished.load(), static_cast<long>(todo.size()));
-    }
-  }
-  for (auto& t : pool) t.join();
-  if (failure) std::rethrow_exception(failure);
-  result.interrupted = interrupted.load();
-  return result;
-}
-
-struct SweepOutcome {
-  bool complete = false;
-  long previous_rows = 0, written = 0;
-  PoolResult pool;
-  std::vector<std::string> maps;
-  double wall = 0;
-};
-
-// Written once before the first row (status "running": a sweep killed by SIGKILL still says
-// which settings its rows were made with, for --resume) and again at the end.
-void WriteManifest(const SweepPlan& plan, const SweepOutcome& r, const fs::path& out, const char* status) {
-  const SweepOptions& o = plan.options;
-  Json manifest;
-  manifest["status"] = status;
-  manifest["scenario"] = o.scenario;
-  manifest["sets"] = o.sets;
-  manifest["grid"] = plan.GridJson();
-  manifest["shard"] = o.shard;
-  manifest["resolved_first_points"] = plan.resolved_first_points;
-  manifest["rows"] = r.previous_rows + r.written;
-  manifest["shard_size"] = static_cast<long>(plan.grid.ShardIndices(plan.shard).size());
-  manifest["runs_this_call"] = r.written;
-  manifest["counts_this_call"] = r.pool.counts;
-  manifest["threads"] = r.pool.threads;
-  manifest["wall_time_s"] = r.wall;
-  manifest["runs_per_second"] = r.wall > 0 ? r.written / r.wall : 0.0;
-  manifest["heat_maps"] = r.maps;
-  WriteFileAtomically((out / "sweep.json").string(), manifest.dump(2) + "\n");
-}
-
-void PrintReport(const SweepOutcome& r, const fs::path& out) {
+void PrintOutcome(const SweepOutcome& r) {
   std::cout << "ppcbed sweep: " << (r.complete ? "complete" : "interrupted") << ", " << r.written << " runs ("
-            << r.pool.threads << " threads, " << r.wall << " s";
-  for (const auto& [status, n] : r.pool.counts) std::cout << ", " << n << " " << status;
-  std::cout << ")\n  " << (out / "sweep.csv").string() << "\n  " << (out / "sweep.json").string() << "\n";
-  for (const auto& m : r.maps) std::cout << "  " << m << "\n";
+            << r.threads << " threads, " << r.wall_s << " s";
+  for (const auto& [status, n] : r.counts) std::cout << ", " << n << " " << status;
+  std::cout << ")\n  " << r.csv_path << "\n  " << r.manifest_path << "\n";
+  for (const auto& m : r.heat_maps) std::cout << "  " << m << "\n";
   if (!r.complete) std::cout << "  continue with the same command and --resume\n";
 }
 
 }  // namespace
 
-int RunSweep(const SweepOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
-  SweepPlan plan(options, ParseAxes(options.grids));
-  RequireBoundedSweep(options, plan);
-  ModelCache cache;
-  CheckFirstPoints(&plan, &cache);
-
-  const fs::path out(options.out_dir);
-  const PreviousRows previous = ClaimSweepFolder(plan, out);
-  std::vector<long> todo;
-  for (long index : plan.grid.ShardIndices(plan.shard)) {
-    if (previous.done.count(index) == 0) todo.push_back(index);
-  }
-  const bool appending = !previous.done.empty();
-  const std::string csv_path = (out / "sweep.csv").string();
-  SweepOutcome outcome;
-  outcome.previous_rows = static_cast<long>(previous.done.size());
-  WriteManifest(plan, outcome, out, "running");
-  bool in_order = previous.in_order && !(appending && !todo.empty() && todo.front() < *previous.done.rbegin());
-  try {
-    OutputFile file(csv_path, appending ? OutputFile::Mode::kAppend : OutputFile::Mode::kTruncate);
-    if (!appending) {
-      file.Write(SweepHeader(plan.grid) + "\n");
-      file.Flush();  // a sweep killed before its first row still has the header --resume reads
-    }
-    OrderedRowWriter writer(&file);
-    outcome.pool = RunPool(plan, todo, &cache, &writer);
-    writer.FlushOutOfOrder();
-    file.Commit();
-    outcome.written = writer.written();
-    in_order = in_order && writer.in_order();
-  } catch (const IoError& error) {  // the file is closed here: nothing more can reach it
-    const bool cut = CutBackToLastCompleteRow(csv_path);
-    throw IoError(std::string(error.what()) + (cut ? "; sweep.csv was cut back to its last complete row" : "") +
-                  "; --resume continues the sweep once there is room");
-  }
-  outcome.complete = !outcome.pool.interrupted && outcome.written == static_cast<long>(todo.size());
-  if (outcome.complete && !in_order) WriteSortedSweepCsv(csv_path, ReadCsv(csv_path));
-  if (outcome.complete && plan.shard.count == 1) outcome.maps = WriteSweepHeatMaps(options.out_dir, plan.GridJson());
-  outcome.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  WriteManifest(plan, outcome, out, outcome.complete ? "complete" : "interrupted");
-  PrintReport(outcome, out);
-  if (outcome.complete && plan.shard.count == 1) std::cout << "  " << WriteSweepReport(options.out_dir) << "\n";
-  return outcome.complete ? 0 : 130;
-}
-
-void CheckSweep(const SweepOptions& options) {
-  SweepPlan plan(options, ParseAxes(options.grids));
-  RequireBoundedSweep(options, plan);
-  ModelCache cache;
-  CheckFirstPoints(&plan, &cache);
-}
-
-SweepIdentity IdentityOf(const SweepOptions& options) {
-  const SweepPlan plan(options, ParseAxes(options.grids));
-  return {options.scenario, options.sets, plan.GridJson().dump()};
-}
-
-void RemoveSweepFiles(const std::string& out_dir) {
-  const fs::path out = fs::path(out_dir).lexically_normal();
-  std::vector<fs::path> doomed = {out / "sweep.csv", out / "sweep.json", out / "report.html"};
-  try {
-    const Json manifest = ReadJsonFile((out / "sweep.json").string());
-    for (const auto& map : manifest.value("heat_maps", Json::array())) {
-      const fs::path path = fs::path(map.get<std::string>()).lexically_normal();
-      if (path.parent_path() == out || path.parent_path().empty()) doomed.push_back(out / path.filename());
-    }
-  } catch (const std::exception&) {  // no manifest, or not one of ours: nothing more is known to be ours
-  }
-  for (const fs::path& file : doomed) RemoveOwnFile(file);
+void PrintMergeOutcome(const MergeOutcome& merged, size_t shards) {
+  std::cout << "ppcbed sweep-merge: " << merged.rows << " rows from " << shards << " shards\n  " << merged.csv_path
+            << "\n";
+  for (const auto& m : merged.heat_maps) std::cout << "  " << m << "\n";
 }
 
 Subcommand AddSweepCommand(CLI::App& app) {
@@ -445,8 +48,30 @@ Subcommand AddSweepCommand(CLI::App& app) {
   sweep->add_flag("--force", o->force, "replace a sweep already in the output folder");
   sweep->add_option("--out", o->out_dir, "output folder")->required();
   return {sweep, [o] {
-            o->stop = CatchStopSignals();
-            return RunSweep(*o);
+            ConsoleObserver observer;
+            const SweepOutcome outcome = RunSweep(*o, &observer);
+            PrintOutcome(outcome);
+            if (outcome.complete && ParseShard(o->shard).count == 1) {
+              std::cout << "  " << WriteSweepReport(o->out_dir) << "\n";
+            }
+            return outcome.complete ? kExitOk : kExitInterrupted;
+          }};
+}
+
+Subcommand AddSweepMergeCommand(CLI::App& app) {
+  struct Options {
+    std::vector<std::string> dirs;
+    std::string out;
+    bool force = false;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* merge = app.add_subcommand("sweep-merge", "join the shards of a sweep, checking none is missing or duplicated");
+  merge->add_option("shards", o->dirs, "shard output folders")->required();
+  merge->add_option("--out", o->out, "output folder")->required();
+  merge->add_flag("--force", o->force, "replace a sweep already in the output folder");
+  return {merge, [o] {
+            PrintMergeOutcome(MergeSweeps(o->dirs, o->out, o->force), o->dirs.size());
+            return kExitOk;
           }};
 }
 

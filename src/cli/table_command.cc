@@ -5,7 +5,7 @@
 #include <memory>
 
 #include "cli/subcommands.h"
-#include "report/run_table.h"
+#include "study/run_table.h"
 
 namespace ppcbed {
 

@@ -7,8 +7,8 @@
 #include "base/output_file.h"
 #include "render/trace_plot.h"
 #include "report/html_report.h"
-#include "report/run_table.h"
 #include "run/summary_json.h"
+#include "study/run_table.h"
 
 namespace ppcbed {
 namespace fs = std::filesystem;

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "report/paper_figures.h"
+#include "study/paper/paper_figures.h"
 
 namespace ppcbed {
 

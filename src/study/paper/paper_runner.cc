@@ -81,8 +81,8 @@ PaperRun PaperRunner::Run(const std::string& experiment, const std::string& cont
   const std::string dir = RunFolder(r.id);
   ListPaperRun(fs::path(options_.out_dir) / "runs", r.id);
   PrepareOutputFolder(dir, true);
-  if (options_.stop != nullptr && options_.stop->load()) throw PaperInterrupted{};
-  r.metrics = ExecuteRun(run, dir, options_.stop).metrics;
+  if (stop_ != nullptr && stop_->load()) throw PaperInterrupted{};
+  r.metrics = ExecuteRun(run, dir, stop_).metrics;
   if (r.metrics.status == RunStatus::kInterrupted) throw PaperInterrupted{};
   r.input_limit = run.plant->input_limit();
   r.resolved = YAML::Load(run.resolved_yaml);
@@ -97,7 +97,7 @@ RunStatus PaperRunner::Survives(const std::string& controller, double x0, const 
   std::vector<std::string> all = sets;
   all.push_back("initial.x1=" + FormatDouble(x0));
   PreparedRun run = PrepareRun(ScenarioFile("e2", controller), all);
-  const RunStatus status = SimulatePrepared(run, nullptr, options_.stop).status;
+  const RunStatus status = SimulatePrepared(run, nullptr, stop_).status;
   if (status == RunStatus::kInterrupted) throw PaperInterrupted{};
   return status;
 }

@@ -5,6 +5,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <atomic>
 #include <string>
 #include <vector>
 
@@ -31,7 +32,8 @@ struct PaperInterrupted {};
 
 class PaperRunner {
  public:
-  explicit PaperRunner(const PaperOptions& options) : options_(options) {}
+  // `stop` (may be null) ends the paper between or inside runs.
+  PaperRunner(const PaperOptions& options, const std::atomic<bool>* stop) : options_(options), stop_(stop) {}
   // engine: mujoco, ode (the sampled loop) or ode-continuous (CVODE). A `variant` (e.g. an
   // ablation) adds the overrides `sets` and names the run <id>_<variant>. Throws PaperInterrupted.
   PaperRun Run(const std::string& experiment, const std::string& controller, const std::string& engine, double x0,
@@ -46,6 +48,7 @@ class PaperRunner {
  private:
   std::string ScenarioFile(const std::string& experiment, const std::string& controller) const;
   const PaperOptions& options_;
+  const std::atomic<bool>* stop_;
 };
 
 // <out>/runs/ holds what a paper wrote and, possibly, the user's own files: the run folders a

@@ -12,14 +12,39 @@ namespace {
 
 std::string Num(double x) { return std::isfinite(x) ? FormatDouble(x) : ""; }
 
+// The metric columns of a row, each once: its name and its cell for a run (empty where the run
+// has no value). The header and every row are written from this one list.
+template <class Column>
+void VisitMetricColumns(const RunMetrics& m, Column column) {
+  column("status", ToString(m.status));
+  column("failure_time", m.failure_time ? Num(*m.failure_time) : "");
+  column("max_e_over_P", m.has_funnel ? Num(m.max_e_over_P) : "");
+  column("settling_time", m.settling_time ? Num(*m.settling_time) : "");
+  column("peak_abs_u", Num(m.peak_abs_u));
+  column("peak_abs_v", Num(m.peak_abs_v));
+  column("saturated_fraction", Num(m.saturated_fraction));
+  column("iae", Num(m.iae));
+  column("final_abs_e", Num(m.final_abs_e));
+  column("final_delta", Num(FinalValue(m, OutputRole::kDecayRate)));
+  column("end_time", Num(m.end_time));
+  column("spec_kept", m.spec ? (m.spec->kept ? "true" : "false") : "");
+  column("max_e_over_rho", m.spec ? Num(m.spec->max_e_over_rho) : "");
+  column("spec_first_exit", m.spec && m.spec->first_exit ? Num(*m.spec->first_exit) : "");
+  column("u_squared_integral", Num(m.effort.u_squared_integral));
+  column("u_total_variation", Num(m.effort.u_total_variation));
+  column("time_saturated", Num(m.effort.time_saturated));
+  column("chattering", Num(m.effort.chattering));
+  column("message", CsvField(m.reason));
+}
+
 }  // namespace
 
 const std::vector<std::string>& SweepMetricColumns() {
-  static const std::vector<std::string> columns = {
-      "status",     "failure_time", "max_e_over_P",       "settling_time",      "peak_abs_u",        "peak_abs_v",
-      "saturated_fraction", "iae",  "final_abs_e",        "final_delta",        "end_time",          "spec_kept",
-      "max_e_over_rho", "spec_first_exit", "u_squared_integral", "u_total_variation", "time_saturated", "chattering",
-      "message"};
+  static const std::vector<std::string> columns = [] {
+    std::vector<std::string> names;
+    VisitMetricColumns(RunMetrics{}, [&](const char* name, const std::string&) { names.push_back(name); });
+    return names;
+  }();
   return columns;
 }
 
@@ -41,28 +66,14 @@ std::string SweepRowPrefix(const SweepGrid& grid, const GridPoint& point, const 
   return row;
 }
 
-namespace {
-
-// The spec's columns: empty without a spec: section.
-std::string SpecFields(const std::optional<SpecMetrics>& spec) {
-  if (!spec) return ",,";
-  return std::string(spec->kept ? "true" : "false") + "," + Num(spec->max_e_over_rho) + "," +
-         (spec->first_exit ? Num(*spec->first_exit) : "");
-}
-
-std::string EffortFields(const EffortMetrics& e) {
-  return Num(e.u_squared_integral) + "," + Num(e.u_total_variation) + "," + Num(e.time_saturated) + "," +
-         Num(e.chattering);
-}
-
-}  // namespace
-
 std::string SweepMetrics(const RunMetrics& m) {
-  return std::string(ToString(m.status)) + "," + (m.failure_time ? Num(*m.failure_time) : "") + "," +
-         (m.has_funnel ? Num(m.max_e_over_P) : "") + "," + (m.settling_time ? Num(*m.settling_time) : "") + "," +
-         Num(m.peak_abs_u) + "," + Num(m.peak_abs_v) + "," + Num(m.saturated_fraction) + "," + Num(m.iae) + "," +
-         Num(m.final_abs_e) + "," + Num(FinalValue(m, OutputRole::kDecayRate)) + "," + Num(m.end_time) + "," +
-         SpecFields(m.spec) + "," + EffortFields(m.effort) + "," + CsvField(m.reason);
+  std::string row;
+  bool first = true;
+  VisitMetricColumns(m, [&](const char*, const std::string& cell) {
+    row.append(first ? "" : ",").append(cell);
+    first = false;
+  });
+  return row;
 }
 
 std::string SweepInvalid(const std::string& message) {

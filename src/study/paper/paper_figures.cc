@@ -1,4 +1,4 @@
-#include "report/paper_figures.h"
+#include "study/paper/paper_figures.h"
 
 #include <algorithm>
 #include <array>

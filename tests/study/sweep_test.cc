@@ -11,10 +11,9 @@
 #include "base/config_error.h"
 #include "base/csv.h"
 #include "base/input_error.h"
-#include "cli/sweep_command.h"
-#include "cli/sweep_merge_command.h"
 #include "png_pixels.h"
 #include "render/heat_map.h"
+#include "study/sweep/sweep.h"
 #include "study/sweep/sweep_grid.h"
 #include "test_support.h"
 
@@ -33,7 +32,6 @@ SweepOptions E2Sweep(const fs::path& out) {
   o.grids = {"initial.x1=1:9:9"};
   o.sets = {"duration=3"};
   o.controllers = {"sappc", "gppc"};
-  o.progress = false;
   o.out_dir = out.string();
   return o;
 }
@@ -65,10 +63,10 @@ TEST(SweepTest, SameRowsForAnyThreadCountAndAnySharding) {
   const fs::path one = Out("t1"), two = Out("t2"), merged = Out("merged");
   SweepOptions o = E2Sweep(one);
   o.threads = 1;
-  ASSERT_EQ(RunSweep(o), 0);
+  ASSERT_TRUE(RunSweep(o).complete);
   o = E2Sweep(two);
   o.threads = 2;
-  ASSERT_EQ(RunSweep(o), 0);
+  ASSERT_TRUE(RunSweep(o).complete);
   const std::string reference = Slurp(one / "sweep.csv");
   EXPECT_EQ(reference, Slurp(two / "sweep.csv"));
   std::vector<std::string> shards;
@@ -76,10 +74,10 @@ TEST(SweepTest, SameRowsForAnyThreadCountAndAnySharding) {
     const fs::path dir = Out("shard" + std::to_string(i));
     o = E2Sweep(dir);
     o.shard = std::to_string(i) + "/3";
-    ASSERT_EQ(RunSweep(o), 0);
+    ASSERT_TRUE(RunSweep(o).complete);
     shards.push_back(dir.string());
   }
-  ASSERT_EQ(MergeSweeps(shards, merged.string(), false), 0);
+  ASSERT_EQ(MergeSweeps(shards, merged.string(), false).rows, 18);
   EXPECT_EQ(reference, Slurp(merged / "sweep.csv"));
   // 1 header + 18 rows; E2 from 5 m on: gppc lost (it violates), sappc kept.
   std::istringstream lines(reference);
@@ -101,10 +99,9 @@ TEST(SweepTest, StressorAxesGiveTheSameRowsForAnyThreadCount) {
     o.scenario = SourcePath("scenarios/stressors/msd_sensors_sappc.yaml");
     o.grids = {"sensors.seed=1:4:4", "actuator.delay=0,2"};
     o.sets = {"duration=1", "sensors.noise_std.x1=0.0005"};
-    o.progress = false;
     o.threads = threads;
     o.out_dir = out.string();
-    EXPECT_EQ(RunSweep(o), 0);
+    EXPECT_TRUE(RunSweep(o).complete);
     return Slurp(out / "sweep.csv");
   };
   const fs::path first = Out("stress1");  // Out() empties the folder: name it once
@@ -123,7 +120,7 @@ TEST(SweepTest, MergeRefusesMissingAndDuplicatedShards) {
     const fs::path dir = Out("m" + std::to_string(i));
     SweepOptions o = E2Sweep(dir);
     o.shard = std::to_string(i) + "/3";
-    ASSERT_EQ(RunSweep(o), 0);
+    ASSERT_TRUE(RunSweep(o).complete);
     shards.push_back(dir.string());
   }
   try {
@@ -144,7 +141,7 @@ TEST(SweepTest, MergeRefusesMissingAndDuplicatedShards) {
 
 TEST(SweepTest, ResumeSkipsFinishedRowsAndEndsIdentical) {
   const fs::path full = Out("full"), partial = Out("partial");
-  ASSERT_EQ(RunSweep(E2Sweep(full)), 0);
+  ASSERT_TRUE(RunSweep(E2Sweep(full)).complete);
   // An interrupted sweep: its manifest, the header and the first 7 rows survived.
   fs::create_directories(partial);
   fs::copy_file(full / "sweep.json", partial / "sweep.json");
@@ -156,7 +153,7 @@ TEST(SweepTest, ResumeSkipsFinishedRowsAndEndsIdentical) {
   SweepOptions o = E2Sweep(partial);
   EXPECT_THROW(RunSweep(o), std::runtime_error) << "no --resume: refuses to mix";
   o.resume = true;
-  ASSERT_EQ(RunSweep(o), 0);
+  ASSERT_TRUE(RunSweep(o).complete);
   EXPECT_EQ(Slurp(full / "sweep.csv"), Slurp(partial / "sweep.csv"));
   std::ifstream manifest(partial / "sweep.json");
   EXPECT_EQ(nlohmann::json::parse(manifest)["runs_this_call"], 11);
@@ -166,7 +163,7 @@ TEST(SweepTest, ResumeSkipsFinishedRowsAndEndsIdentical) {
 // controller's resolved first point with the manifest's, and names the first difference.
 TEST(SweepTest, ResumeWithOtherSettingsIsRefused) {
   const fs::path out = Out("resume_other");
-  ASSERT_EQ(RunSweep(E2Sweep(out)), 0);
+  ASSERT_TRUE(RunSweep(E2Sweep(out)).complete);
   SweepOptions o = E2Sweep(out);
   o.resume = true;
   o.sets = {"duration=2"};
@@ -182,8 +179,8 @@ TEST(SweepTest, ResumeWithOtherSettingsIsRefused) {
 // reruns that point, so the result equals an uninterrupted sweep instead of a glued 27-field line.
 TEST(SweepTest, ResumeCutsBackATruncatedLastRow) {
   const fs::path full = Out("cut_full"), cut = Out("cut_partial");
-  ASSERT_EQ(RunSweep(E2Sweep(full)), 0);
-  ASSERT_EQ(RunSweep(E2Sweep(cut)), 0);
+  ASSERT_TRUE(RunSweep(E2Sweep(full)).complete);
+  ASSERT_TRUE(RunSweep(E2Sweep(cut)).complete);
   const std::string text = Slurp(full / "sweep.csv");
   const size_t third_row_end = [&] {
     size_t at = 0;
@@ -193,7 +190,7 @@ TEST(SweepTest, ResumeCutsBackATruncatedLastRow) {
   std::ofstream(cut / "sweep.csv", std::ios::trunc) << text.substr(0, third_row_end + 20);  // 3 rows and a stub
   SweepOptions o = E2Sweep(cut);
   o.resume = true;
-  ASSERT_EQ(RunSweep(o), 0);
+  ASSERT_TRUE(RunSweep(o).complete);
   EXPECT_EQ(Slurp(cut / "sweep.csv"), text);
 }
 
@@ -226,7 +223,7 @@ TEST(SweepTest, InvalidGridPointIsARowWithItsMessage) {
   SweepOptions o = E2Sweep(out);
   o.controllers = {"gppc"};
   o.grids = {"controller.psi_inf=0.05,1.5"};
-  ASSERT_EQ(RunSweep(o), 0);
+  ASSERT_TRUE(RunSweep(o).complete);
   const std::string csv = Slurp(out / "sweep.csv");
   EXPECT_NE(csv.find("1,gppc,1.5,invalid"), std::string::npos) << csv;
   EXPECT_NE(csv.find("controller.psi_inf: must lie in (0, 1) (got 1.5)"), std::string::npos) << csv;
@@ -244,7 +241,7 @@ TEST(SweepTest, BadBaseScenarioOrKeyFailsBeforeAnyRun) {
 // gppc panel's cell for x1(0) = 9 m is the violation colour, its cell for 1 m the ok colour.
 TEST(SweepTest, StatusHeatMapShowsTheViolationRegion) {
   const fs::path out = Out("heat");
-  ASSERT_EQ(RunSweep(E2Sweep(out)), 0);
+  ASSERT_TRUE(RunSweep(E2Sweep(out)).complete);
   const cv::Mat image = ppcbed::testing::ReadPng(out / "heatmap_status.png");
   ASSERT_FALSE(image.empty());
   // The centre of each cell of the 9-cell strip (heat_map.h), at 300/72 pixels a point.

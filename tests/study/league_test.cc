@@ -9,7 +9,7 @@
 
 #include "base/config_error.h"
 #include "base/csv.h"
-#include "cli/league_command.h"
+#include "study/league/league.h"
 #include "study/league/league_table.h"
 #include "test_support.h"
 
@@ -49,7 +49,6 @@ LeagueOptions Quick(const fs::path& out) {
   LeagueOptions o;
   o.suite = SourcePath("benchmarks/saturation.yaml");
   o.quick = true;
-  o.progress = false;
   o.out_dir = out.string();
   return o;
 }
@@ -58,7 +57,7 @@ LeagueOptions Quick(const fs::path& out) {
 // league.json, and each task's folder holds its sweep and heat maps.
 TEST(LeagueTest, QuickSuiteRanksEveryControllerOnEveryTask) {
   const fs::path out = testing::TempOut("league_quick");
-  ASSERT_EQ(RunLeague(Quick(out)), 0);
+  ASSERT_TRUE(RunLeague(Quick(out)).complete);
   std::ifstream in(out / "league.json");
   const nlohmann::json league = nlohmann::json::parse(in);
   ASSERT_EQ(league["tasks"].size(), 9u);
@@ -75,10 +74,10 @@ TEST(LeagueTest, TheSameTablesForAnyThreadCountAndAnySharding) {
   const fs::path one = testing::TempOut("league_t1"), two = testing::TempOut("league_t2");
   LeagueOptions o = Quick(one);
   o.threads = 1;
-  ASSERT_EQ(RunLeague(o), 0);
+  ASSERT_TRUE(RunLeague(o).complete);
   o = Quick(two);
   o.threads = 2;
-  ASSERT_EQ(RunLeague(o), 0);
+  ASSERT_TRUE(RunLeague(o).complete);
   const std::string reference = Slurp(one / "league.md");
   EXPECT_EQ(reference, Slurp(two / "league.md"));
   std::vector<std::string> shards;
@@ -86,14 +85,14 @@ TEST(LeagueTest, TheSameTablesForAnyThreadCountAndAnySharding) {
     const fs::path dir = testing::TempOut("league_shard" + std::to_string(i));
     o = Quick(dir);
     o.shard = std::to_string(i) + "/2";
-    ASSERT_EQ(RunLeague(o), 0);
+    ASSERT_TRUE(RunLeague(o).complete);
     EXPECT_FALSE(fs::exists(dir / "league.md")) << "a shard alone ranks nothing";
     shards.push_back(dir.string());
   }
   const fs::path merged = testing::TempOut("league_merged");
   o = Quick(merged);
   o.merge = shards;
-  ASSERT_EQ(RunLeague(o), 0);
+  ASSERT_TRUE(RunLeague(o).complete);
   EXPECT_EQ(reference, Slurp(merged / "league.md"));
   EXPECT_EQ(Slurp(one / "league.json"), Slurp(merged / "league.json"));
 }

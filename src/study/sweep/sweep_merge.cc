@@ -1,19 +1,14 @@
-#include "cli/sweep_merge_command.h"
-
-#include <CLI/CLI.hpp>
+#include "study/sweep/sweep.h"
 
 #include <algorithm>
 #include <filesystem>
-#include <iostream>
-#include <memory>
 #include <set>
 
 #include "base/input_error.h"
 #include "base/output_file.h"
-#include "cli/subcommands.h"
-#include "report/sweep_heat_maps.h"
 #include "run/run_folder.h"
 #include "run/summary_json.h"
+#include "study/sweep/sweep_heat_maps.h"
 #include "study/sweep/sweep_rows.h"
 
 namespace ppcbed {
@@ -92,7 +87,7 @@ void CheckComplete(const MergedShards& merged, const std::vector<std::string>& s
 
 }  // namespace
 
-int MergeSweeps(const std::vector<std::string>& shard_dirs, const std::string& out_dir, bool force) {
+MergeOutcome MergeSweeps(const std::vector<std::string>& shard_dirs, const std::string& out_dir, bool force) {
   MergedShards merged;
   for (const auto& dir : shard_dirs) {
     try {
@@ -115,24 +110,7 @@ int MergeSweeps(const std::vector<std::string>& shard_dirs, const std::string& o
   manifest["rows"] = size;
   manifest["heat_maps"] = maps;
   WriteFileAtomically((out / "sweep.json").string(), manifest.dump(2) + "\n");
-  std::cout << "ppcbed sweep-merge: " << size << " rows from " << shard_dirs.size() << " shards\n  "
-            << (out / "sweep.csv").string() << "\n";
-  for (const auto& m : maps) std::cout << "  " << m << "\n";
-  return 0;
-}
-
-Subcommand AddSweepMergeCommand(CLI::App& app) {
-  struct Options {
-    std::vector<std::string> dirs;
-    std::string out;
-    bool force = false;
-  };
-  auto o = std::make_shared<Options>();
-  CLI::App* merge = app.add_subcommand("sweep-merge", "join the shards of a sweep, checking none is missing or duplicated");
-  merge->add_option("shards", o->dirs, "shard output folders")->required();
-  merge->add_option("--out", o->out, "output folder")->required();
-  merge->add_flag("--force", o->force, "replace a sweep already in the output folder");
-  return {merge, [o] { return MergeSweeps(o->dirs, o->out, o->force); }};
+  return {size, (out / "sweep.csv").string(), maps};
 }
 
 }  // namespace ppcbed

@@ -1,4 +1,4 @@
-#include "report/sweep_heat_maps.h"
+#include "study/sweep/sweep_heat_maps.h"
 
 #include <algorithm>
 #include <cmath>

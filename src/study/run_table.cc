@@ -1,4 +1,4 @@
-#include "report/run_table.h"
+#include "study/run_table.h"
 
 #include <algorithm>
 #include <array>

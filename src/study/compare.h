@@ -1,0 +1,40 @@
+// Two or three scenarios run side by side (one thread each) into <out>/<stem>/: compare.md (the
+// run table), each run's plot, compare.{png,pdf,svg} on shared axes, and with `video` one
+// video.mp4 of the scenes and funnels on one time axis. `ppcbed compare` is flags →
+// CompareOptions → RunCompare → its printout.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "render/video_recorder.h"
+#include "run/run_folder.h"
+#include "study/run_execution.h"
+#include "study/study_observer.h"
+
+namespace ppcbed {
+
+struct CompareOptions {
+  std::vector<std::string> scenarios;  // 2 or 3
+  std::vector<std::string> sets;       // applied to every scenario (a video's settings too)
+  std::string out_dir;
+  bool force = false;
+  bool video = false;                  // also render <out>/video.mp4 (progress in "frames")
+};
+
+struct CompareOutcome {
+  std::vector<std::string> labels;        // each run's folder name: its scenario's stem, numbered when repeated
+  std::vector<std::string> dirs;          // <out>/<label>
+  std::vector<RunReport> reports;         // each run's metrics and files
+  std::string table, md_path;             // compare.md
+  std::vector<std::string> plots;         // each run's plot.png
+  std::vector<std::string> figure_files;  // compare.png, .pdf, .svg (none when no run has a row)
+  std::optional<VideoResult> video;
+};
+
+// Throws ConfigError for a wrong number of scenarios or a bad one, InputError for an output
+// folder holding something else, RenderError when the video cannot be set up, IoError.
+CompareOutcome RunCompare(const CompareOptions& options, StudyObserver* observer = nullptr);
+
+}  // namespace ppcbed
