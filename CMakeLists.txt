@@ -24,6 +24,7 @@ endforeach()
 
 option(PPCBED_WITH_CLI "Build the ppcbed command line (needs CLI11)" ON)
 option(PPCBED_WITH_VIDEO "Build with off-screen OpenGL (OSMesa) and the H.264 encoder module (OpenCV videoio)" ON)
+option(PPCBED_WITH_BENCH "Build the benchmarks (bench/; they need the command line's library)" ON)
 include(GNUInstallDirs)
 
 set(PPCBED_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
@@ -62,7 +63,7 @@ include(CTest)
 # The libraries form a line, each linking only those before it (docs/architecture.md):
 # core → controllers → run → render → study → report → cli.
 add_subdirectory(src)
-if(PPCBED_WITH_CLI)
+if(PPCBED_WITH_CLI AND PPCBED_WITH_BENCH)
   add_subdirectory(bench)
 endif()
 add_subdirectory(fuzz)

@@ -32,8 +32,13 @@ test: build fuzz sanitize
 # The sanitizer configuration: clang with AddressSanitizer and UndefinedBehaviorSanitizer (with
 # float-cast-overflow, which GCC's does not check) and libFuzzer's coverage instrumentation, so
 # that the suite under the sanitizers and the fuzz targets come from one compile of the tree.
+# Line tables are all a sanitizer report needs of the debug information (file:line in every
+# frame); full -g made the heaviest file 13 % slower to compile and its object twice as large.
+# The benchmarks are built and checked to run in the Release configuration only: timed under
+# the sanitizers they measure nothing.
 SANITIZE_CONFIGURE = CC=clang CXX=clang++ cmake -S . -B build-sanitize -DPPCBED_SANITIZE=ON -DPPCBED_FUZZ=ON \
-	-DCMAKE_BUILD_TYPE=RelWithDebInfo $(UNITY) >/dev/null
+	-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -gline-tables-only -DNDEBUG" \
+	-DPPCBED_WITH_BENCH=OFF $(UNITY) >/dev/null
 
 # libFuzzer on the scenario and --set parsers, and on the readers of ppcbed's own output files,
 # each from its corpus in the repo: FUZZ_RUNS inputs from FUZZ_SEED (repeatable), at most

@@ -75,10 +75,11 @@ ppcbed_test(run_tests ppcbed_run
   run/saturated_pid_runs_test.cc
 )
 target_link_libraries(run_tests PRIVATE ppcbed_fuzz_input)
-ppcbed_test(render_tests ppcbed_render
-  render/scene_view_test.cc
-  render/envelope_plots_test.cc
-)
+set(render_test_sources render/envelope_plots_test.cc)
+if(PPCBED_WITH_VIDEO)
+  list(APPEND render_test_sources render/scene_view_test.cc)  # draws through OSMesa
+endif()
+ppcbed_test(render_tests ppcbed_render ${render_test_sources})
 ppcbed_test(study_tests ppcbed_study
   study/study_observer_test.cc
   study/sweep_test.cc

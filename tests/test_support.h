@@ -104,12 +104,16 @@ inline CommandResult RunShell(const std::string& command_line) {
   return r;
 }
 
+#ifdef PPCBED_EXECUTABLE  // the ppcbed binary: not built with PPCBED_WITH_CLI=OFF
 // Runs `ppcbed <args>` through the shell.
 inline CommandResult RunPpcbed(const std::string& args) { return RunShell(std::string(PPCBED_EXECUTABLE) + " " + args); }
+
+#endif  // PPCBED_EXECUTABLE
 
 // Whether `program` is on the PATH (tests of external tools skip, saying so, without it).
 inline bool OnPath(const std::string& program) { return RunShell("command -v " + program).code == 0; }
 
+#ifdef PPCBED_EXECUTABLE
 // Starts `ppcbed <args>`, waits until `started()` holds (at most 30 s, for a loaded machine),
 // sends `signal` (SIGINT unless said) and returns the exit code (-1 if it did not exit normally).
 inline int InterruptPpcbed(const std::vector<std::string>& args, const std::function<bool()>& started,
@@ -130,6 +134,7 @@ inline int InterruptPpcbed(const std::vector<std::string>& args, const std::func
   waitpid(child, &status, 0);
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
+#endif  // PPCBED_EXECUTABLE
 
 // Compiled-program settings for one test: `cache` as the cache folder, mode `mode`, the build's
 // compiler unless `compiler` names one; the process's earlier settings come back afterwards.

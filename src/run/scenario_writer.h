@@ -73,14 +73,14 @@ class ScenarioWriter {
   template <class Visit>
   void Section(const std::string& key, bool always, Visit visit) {
     if (!always) return;
-    ScenarioWriter sub(YAML::Node(YAML::NodeType::Map));
+    ScenarioWriter sub{YAML::Node(YAML::NodeType::Map)};
     visit(sub);
     if (sub.node_.size() > 0) node_[key] = sub.node_;
   }
   template <class T, class Visit>
   void OptionalSection(const std::string& key, const std::optional<T>* x, bool, Visit visit) {
     if (!*x) return;
-    ScenarioWriter sub(YAML::Node(YAML::NodeType::Map));
+    ScenarioWriter sub{YAML::Node(YAML::NodeType::Map)};
     visit(sub, **x);
     node_[key] = sub.node_;
   }

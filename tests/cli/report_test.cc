@@ -22,6 +22,7 @@ using ppcbed::testing::SourcePath;
 fs::path Out(const std::string& name) { return ppcbed::testing::TempOut("report_" + name); }
 
 TEST(ReportTest, RunReportHoldsTheTableThePlotAndTheVideo) {
+  if (!PPCBED_WITH_VIDEO) GTEST_SKIP() << "built with PPCBED_WITH_VIDEO=OFF: no video to report";
   const fs::path out = Out("run");
   const auto r = RunPpcbed("run " + SourcePath("scenarios/paper/e3_sappc.yaml") + " --out " + out.string() +
                            " --set duration=1 --video --video-size 320x240");

@@ -121,6 +121,7 @@ TEST(StressorRunTest, ParameterChangeRunsOnBothEngines) {
   EXPECT_EQ(ode.metrics.status, RunStatus::kOk) << ode.metrics.reason;
 }
 
+#ifdef PPCBED_EXECUTABLE  // runs the ppcbed binary: not built with PPCBED_WITH_CLI=OFF
 // The file itself, as `ppcbed run` writes it: two runs with the same seed give the same bytes.
 TEST(StressorRunTest, TraceFilesOfTheSameSeedAreByteIdentical) {
   const auto a = testing::TempOut("stressor_seed_a"), b = testing::TempOut("stressor_seed_b");
@@ -135,6 +136,7 @@ TEST(StressorRunTest, TraceFilesOfTheSameSeedAreByteIdentical) {
   std::filesystem::remove_all(a);
   std::filesystem::remove_all(b);
 }
+#endif  // PPCBED_EXECUTABLE
 
 // The shipped stressor scenarios, as measured (max |e|/P): the MSD's sensors sappc 0.417,
 // gppc 0.957; its actuator sappc 0.443, gppc 0.964; the pendulum's payload sappc 0.553,

@@ -194,6 +194,7 @@ TEST(SweepTest, ResumeCutsBackATruncatedLastRow) {
   EXPECT_EQ(Slurp(cut / "sweep.csv"), text);
 }
 
+#ifdef PPCBED_EXECUTABLE  // runs the ppcbed binary: not built with PPCBED_WITH_CLI=OFF
 // A full disk mid-sweep (a 64 KB file-size limit here): exit 5, and sweep.csv cut back to its
 // last complete row, so no partial row sits under the final name and --resume can continue.
 TEST(SweepTest, FullDiskLeavesOnlyCompleteRows) {
@@ -217,6 +218,7 @@ TEST(SweepTest, FullDiskLeavesOnlyCompleteRows) {
   std::ifstream manifest(out / "sweep.json");  // the one written before the first row
   EXPECT_EQ(nlohmann::json::parse(manifest)["status"], "running") << "nothing claims the sweep finished";
 }
+#endif  // PPCBED_EXECUTABLE
 
 TEST(SweepTest, InvalidGridPointIsARowWithItsMessage) {
   const fs::path out = Out("invalid");
@@ -276,6 +278,7 @@ TEST(SweepTest, StatusHeatMapShowsTheViolationRegion) {
 namespace ppcbed {
 namespace {
 
+#ifdef PPCBED_EXECUTABLE  // runs the ppcbed binary: not built with PPCBED_WITH_CLI=OFF
 // Ctrl-C stops a sweep cleanly: exit 130, the manifest says interrupted, every finished row
 // is kept whole, and the same command with --resume would continue.
 TEST(SweepTest, SigintKeepsTheFinishedRows) {
@@ -302,6 +305,7 @@ TEST(SweepTest, SigintKeepsTheFinishedRows) {
   }
   EXPECT_EQ(counted, rows);
 }
+#endif  // PPCBED_EXECUTABLE
 
 }  // namespace
 }  // namespace ppcbed
