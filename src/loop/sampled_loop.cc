@@ -79,8 +79,17 @@ bool SampledLoop::Step(double v) {
   return Advance(&v);
 }
 
+// Here, beside Advance, so that the compiler inlines the update into the loop.
+void SampledLoop::StepToEnd() {
+  while (Advance(nullptr)) {
+  }
+}
+
 bool SampledLoop::Advance(const double* outside) {
-  if (ended_ || k_ >= updates_) return !(ended_ = true);
+  if (ended_ || k_ >= updates_) {
+    ended_ = true;
+    return false;
+  }
   const double t = time();
   ended_ = true;  // until the update has passed every check
   if (recorder_->StopRequested(t)) return false;

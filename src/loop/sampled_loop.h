@@ -52,6 +52,8 @@ class SampledLoop {
   // is still evaluated (its state, signals and funnel checks go on), and the trace's v is `v`.
   // Throws std::invalid_argument when `v` is not finite.
   bool Step(double v);
+  // Steps with the controller's command until the episode ends (what Simulate does).
+  void StepToEnd();
 
   bool done() const { return ended_; }
   // t_k of the next update (the end time once done).

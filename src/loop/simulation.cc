@@ -34,8 +34,7 @@ ControlOutput SizedOutput(const Controller& controller) {
 RunMetrics Simulate(Plant& plant, const Controller& controller, const SimulationOptions& options,
                     TraceSink* trace) {
   SampledLoop loop(plant, controller, options, trace);
-  while (loop.Step()) {
-  }
+  loop.StepToEnd();
   return loop.Finish();
 }
 
