@@ -13,6 +13,7 @@
 #include <optional>
 #include <string>
 
+#include "loop/continuous_loop.h"
 #include "loop/controller.h"
 #include "loop/run_metrics.h"
 #include "loop/simulation_options.h"
@@ -30,16 +31,12 @@ namespace ppcbed {
 RunMetrics Simulate(Plant& plant, const Controller& controller, const SimulationOptions& options,
                     TraceSink* trace);
 
-struct ContinuousOptions {
-  std::string integrator = "dopri5";  // dopri5 (explicit) or cvode (BDF, for stiff stretches)
-  double abs_tol = 1e-10, rel_tol = 1e-10;
-};
-
-// The continuous-time closed loop the paper analyses: plant and controller state integrated
-// together (continuous_integrators.h), v evaluated at every stage, no hold. Rows are written
-// at t_k = k·T (T = control period, here only the output period), where the controller state
-// is also projected (ProjectState). Ends as violated when the integrator cannot stay inside
-// the funnel, as diverged when it gives up (too stiff, or failed).
+// The continuous-time closed loop the paper analyses (ContinuousLoop stepped to its end): plant
+// and controller state integrated together (continuous_integrators.h), v evaluated at every
+// stage, no hold. Rows are written at t_k = k·T (T = control period, here only the output
+// period), where the controller state is also projected (ProjectState). Ends as violated when
+// the integrator cannot stay inside the funnel, as diverged when it gives up (too stiff, or
+// failed).
 RunMetrics SimulateContinuous(const OdePlant& plant, const Controller& controller, const SimulationOptions& options,
                               const ContinuousOptions& integration, TraceSink* trace);
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "captured_run.h"
+#include "loop/continuous_loop.h"
 #include "run/summary_json.h"
 #include "test_support.h"
 #include "trace_capture.h"
@@ -111,6 +112,34 @@ TEST(SampledLoopTest, ResetStartsTheEpisodeAgainAndASeedChangesTheNoise) {
   ASSERT_EQ(reseeded.first.size(), first.first.size());
   const int measured = trace.Column("x2_measured");
   EXPECT_NE(reseeded.first[1][measured], first.first[1][measured]);
+}
+
+// The continuous-time loop stepped by hand, one output period at a time, is the run
+// SimulatePrepared gives for ode.continuous (CVODE here, the paper's E1 and an n = 3 plant).
+TEST(ContinuousLoopTest, SteppingByHandIsTheContinuousRun) {
+  for (const char* file : {"scenarios/paper/e1_sappc.yaml", "scenarios/higher_order/chain3_funnel.yaml"}) {
+    const std::vector<std::string> sets = {"ode.continuous=true", "ode.integrator=cvode", "duration=1"};
+    PreparedRun whole = PrepareRun(SourcePath(file), sets);
+    TraceCapture whole_trace;
+    const RunMetrics expected = SimulatePrepared(whole, &whole_trace);
+
+    PreparedRun stepped = PrepareRun(SourcePath(file), sets);
+    ContinuousOptions integration;
+    integration.integrator = "cvode";
+    integration.abs_tol = stepped.scenario.ode->abs_tol;
+    integration.rel_tol = stepped.scenario.ode->rel_tol;
+    TraceCapture stepped_trace;
+    ContinuousLoop loop(*stepped.ode_plant, *stepped.controller, stepped.options, integration, &stepped_trace);
+    long steps = 0;
+    while (!loop.done()) {
+      ASSERT_EQ(loop.time(), static_cast<double>(steps) * loop.period());
+      loop.Step();
+      ++steps;
+    }
+    EXPECT_EQ(steps, loop.updates()) << file;
+    ExpectSameBits(whole_trace, stepped_trace);
+    EXPECT_EQ(SummaryJson(whole, expected, 0, nullptr), SummaryJson(stepped, loop.Finish(), 0, nullptr)) << file;
+  }
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
-// What the README documents equals what is written: the metric columns of sweep.csv (the one
-// field list of study/sweep/sweep_rows.cc) and the keys of summary.json.
+// What the docs say equals what the code takes and writes: the metric columns of sweep.csv (the
+// one field list of study/sweep/sweep_rows.cc), the keys of summary.json, and each controller's
+// keys in docs/controllers.md (the registry's key lists).
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -9,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "controllers/registry.h"
 #include "loop/sampled_loop.h"
 #include "run/prepared_run.h"
 #include "run/summary_json.h"
@@ -63,6 +65,47 @@ TEST(DocumentedKeysTest, TheReadmeTableOfSummaryJsonHasEveryKeyWritten) {
   std::set<std::string> written;
   for (const auto& item : summary.items()) written.insert(item.key());
   EXPECT_EQ(documented, written);
+}
+
+// The cells of a markdown table row "| a | b | c |".
+std::vector<std::string> Cells(const std::string& row) {
+  std::vector<std::string> cells;
+  std::string cell;
+  std::istringstream in(row.substr(1));
+  while (std::getline(in, cell, '|')) {
+    const size_t start = cell.find_first_not_of(' ');
+    cells.push_back(start == std::string::npos ? "" : cell.substr(start));
+  }
+  return cells;
+}
+
+// The keys of every table row under the heading (`## …`) that names `name`. In a table two
+// controllers share, a row whose meaning starts "`other`:" is the other one's.
+std::set<std::string> DocumentedControllerKeys(const std::string& doc, const std::string& name) {
+  std::set<std::string> keys;
+  std::istringstream lines(doc);
+  std::string line;
+  bool inside = false;
+  while (std::getline(lines, line)) {
+    if (line.rfind("## ", 0) == 0) inside = line.find("`" + name + "`") != std::string::npos;
+    if (!inside || line.rfind("| `", 0) != 0) continue;
+    const std::vector<std::string> cells = Cells(line);
+    const std::string& meaning = cells.at(2);
+    const size_t owner_end = meaning.find("`:");
+    if (!meaning.empty() && meaning[0] == '`' && owner_end != std::string::npos && meaning.substr(1, owner_end - 1) != name) continue;
+    for (const auto& word : CodeWords(cells[0])) keys.insert(word);
+  }
+  // "phi1 … phi4" stands for the four regressor keys.
+  if (keys.count("phi1") && keys.count("phi4")) keys.insert({"phi2", "phi3"});
+  return keys;
+}
+
+TEST(DocumentedKeysTest, EveryControllersTableListsTheKeysTheRegistryTakes) {
+  const std::string doc = Slurp(SourcePath("docs/controllers.md"));
+  for (const ControllerEntry& entry : ControllerRegistry()) {
+    const std::set<std::string> registry(entry.keys.begin(), entry.keys.end());
+    EXPECT_EQ(DocumentedControllerKeys(doc, entry.name), registry) << entry.name;
+  }
 }
 
 }  // namespace

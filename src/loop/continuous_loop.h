@@ -1,0 +1,86 @@
+// The continuous-time closed loop the paper analyses, advanced one output period at a time:
+// what `SimulateContinuous` runs to the end (simulation.h). Plant and controller state are
+// integrated together (plant/continuous_integrators.h), v is evaluated at every stage with no
+// hold. At each output time t_k = k·T the loop checks the state and the controller's output,
+// writes the trace row and projects the controller state (ProjectState); the integrator is told
+// when the projection moved it. The interface is SampledLoop's (sampled_loop.h), less the
+// outside command: in continuous time there is no held command to replace.
+#pragma once
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "loop/closed_loop_recorder.h"
+#include "loop/controller.h"
+#include "loop/run_metrics.h"
+#include "loop/simulation_options.h"
+#include "math/signals.h"
+#include "plant/continuous_integrators.h"
+#include "plant/ode_plant.h"
+#include "trace/trace_sink.h"
+
+namespace ppcbed {
+
+struct ContinuousOptions {
+  std::string integrator = "dopri5";  // dopri5 (explicit) or cvode (BDF, for stiff stretches)
+  double abs_tol = 1e-10, rel_tol = 1e-10;
+};
+
+class ContinuousLoop {
+ public:
+  // Starts the episode at t = 0 from options.x0. The plant, the controller and the sink must
+  // outlive the loop. Throws std::invalid_argument as ControlUpdates does, and for sensor or
+  // actuator stressors (they act at control updates, which this loop has none of).
+  ContinuousLoop(const OdePlant& plant, const Controller& controller, const SimulationOptions& options,
+                 const ContinuousOptions& integration, TraceSink* trace);
+  ContinuousLoop(const ContinuousLoop&) = delete;
+  ContinuousLoop& operator=(const ContinuousLoop&) = delete;
+
+  // One output period: the checks and the row at t_k, then the integration to t_{k+1}. Returns
+  // false when the episode has ended (at this step or before).
+  bool Step();
+  // Steps until the episode ends (what SimulateContinuous does).
+  void StepToEnd();
+
+  bool done() const { return ended_; }
+  double time() const { return static_cast<double>(k_) * period_; }
+  long update() const { return k_; }
+  long updates() const { return updates_; }
+  double period() const { return period_; }
+  const Eigen::VectorXd& state() const { return x_; }
+  const Eigen::VectorXd& controller_state() const { return s_; }
+  const ControlOutput& output() const { return out_; }
+
+  // Ends the episode and returns its metrics. Steps after it return false.
+  RunMetrics Finish();
+
+ private:
+  bool Derivative(double t, const double* y, double* dy);
+  double Saturate(double v) const { return std::isfinite(u_max_) ? std::clamp(v, -u_max_, u_max_) : v; }
+
+  const OdePlant& plant_;
+  const Controller& controller_;
+  const SimulationOptions options_;
+  const Signal reference_;
+  const double period_;
+  const long updates_;
+  const double u_max_;
+  const int n_;
+  ClosedLoopRecorder recorder_;
+  ControlContext context_, trial_context_;
+  Eigen::VectorXd s_, x_, x_dot_, trial_s_;
+  ControlOutput out_, trial_;
+  std::unique_ptr<ContinuousIntegrator> integrator_;
+  std::vector<double> y_;
+  bool restarted_ = true;
+  long k_ = 0;
+  bool ended_ = false;
+  bool finished_ = false;
+};
+
+}  // namespace ppcbed
