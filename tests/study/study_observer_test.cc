@@ -7,6 +7,7 @@
 #include <mutex>
 #include <set>
 
+#include "e2_sweep.h"
 #include "study/sweep/sweep.h"
 #include "test_support.h"
 
@@ -14,17 +15,12 @@ namespace ppcbed {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::SourcePath;
 using testing::Slurp;
 
+// One thread: the rows come in grid order, so a stop after the fifth run leaves five rows.
 SweepOptions E2Sweep(const fs::path& out) {
-  SweepOptions o;
-  o.scenario = SourcePath("scenarios/paper/e2_gppc.yaml");
-  o.grids = {"initial.x1=1:9:9"};
-  o.sets = {"duration=3"};
-  o.controllers = {"sappc", "gppc"};
+  SweepOptions o = testing::E2Sweep(out);
   o.threads = 1;
-  o.out_dir = out.string();
   return o;
 }
 

@@ -11,6 +11,7 @@
 #include "base/config_error.h"
 #include "base/csv.h"
 #include "base/input_error.h"
+#include "e2_sweep.h"
 #include "png_pixels.h"
 #include "render/heat_map.h"
 #include "study/sweep/sweep.h"
@@ -25,16 +26,7 @@ using testing::SourcePath;
 using testing::Slurp;
 fs::path Out(const std::string& name) { return testing::TempOut("sweep_" + name); }
 
-// E2 (ODE, fast) over x1(0) with both controllers: 2 × 9 runs of 3 s.
-SweepOptions E2Sweep(const fs::path& out) {
-  SweepOptions o;
-  o.scenario = SourcePath("scenarios/paper/e2_gppc.yaml");
-  o.grids = {"initial.x1=1:9:9"};
-  o.sets = {"duration=3"};
-  o.controllers = {"sappc", "gppc"};
-  o.out_dir = out.string();
-  return o;
-}
+using testing::E2Sweep;
 
 TEST(SweepGridTest, RangesListsAndShards) {
   const GridAxis range = ParseGridAxis("initial.x1=-8:8:5");
