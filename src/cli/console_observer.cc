@@ -6,10 +6,10 @@
 
 namespace ppcbed {
 
-ConsoleObserver::ConsoleObserver(bool progress) : stop_(CatchStopSignals()), progress_(progress) {}
+ConsoleObserver::ConsoleObserver() : stop_(CatchStopSignals()) {}
 
 void ConsoleObserver::Progress(const std::string& unit, long done, long total) {
-  if (!bar_) bar_ = std::make_unique<ProgressBar>(unit, progress_);
+  if (!bar_) bar_ = std::make_unique<ProgressBar>(unit);
   bar_->Update(done, total);
 }
 

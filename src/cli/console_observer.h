@@ -13,8 +13,8 @@ namespace ppcbed {
 
 class ConsoleObserver final : public StudyObserver {
  public:
-  // Installs the signal handlers. `progress`: false draws no bar.
-  explicit ConsoleObserver(bool progress = true);
+  // Installs the signal handlers.
+  ConsoleObserver();
 
   const std::atomic<bool>* stop() const override { return stop_; }
   void Progress(const std::string& unit, long done, long total) override;
@@ -23,7 +23,6 @@ class ConsoleObserver final : public StudyObserver {
 
  private:
   const std::atomic<bool>* stop_;
-  bool progress_;
   std::unique_ptr<ProgressBar> bar_;  // from the first Progress of a stretch to its end
 };
 

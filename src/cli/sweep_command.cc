@@ -28,12 +28,6 @@ void PrintOutcome(const SweepOutcome& r) {
 
 }  // namespace
 
-void PrintMergeOutcome(const MergeOutcome& merged, size_t shards) {
-  std::cout << "ppcbed sweep-merge: " << merged.rows << " rows from " << shards << " shards\n  " << merged.csv_path
-            << "\n";
-  for (const auto& m : merged.heat_maps) std::cout << "  " << m << "\n";
-}
-
 Subcommand AddSweepCommand(CLI::App& app) {
   auto o = std::make_shared<SweepOptions>();
   CLI::App* sweep = app.add_subcommand("sweep", "run a scenario over a grid of keys in parallel: sweep.csv and heat maps");
