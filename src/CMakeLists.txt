@@ -32,7 +32,7 @@ ppcbed_library(core
     config/yaml_section.cc
     plant/continuous_integrators.cc plant/mujoco_error.cc plant/mujoco_handles.cc plant/mujoco_plant.cc
     plant/ode_plant.cc
-    trace/background_trace_sink.cc trace/output_layout.cc trace/trace_reader.cc trace/trace_writer.cc
+    trace/array_trace_sink.cc trace/background_trace_sink.cc trace/output_layout.cc trace/trace_reader.cc trace/trace_writer.cc
     loop/closed_loop_recorder.cc loop/continuous_loop.cc loop/run_metrics.cc loop/sampled_loop.cc loop/simulation.cc loop/yardstick.cc
     loop/stressors/actuator_channel.cc loop/stressors/sensor_channel.cc
   PUBLIC mujoco::mujoco Eigen3::Eigen yaml-cpp

@@ -12,6 +12,7 @@ int ExitCodeFor(RunStatus status) {
     case RunStatus::kDiverged: return kExitDiverged;
     case RunStatus::kUnbounded: return kExitUnbounded;
     case RunStatus::kInterrupted: return kExitInterrupted;
+    case RunStatus::kControllerError: return kExitInternal;
   }
   return kExitInternal;
 }

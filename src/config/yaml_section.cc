@@ -146,6 +146,12 @@ std::optional<YAML::Node> YamlSection::GetValue(const std::string& key) {
   return Get(key);
 }
 
+std::optional<YAML::Node> YamlSection::Node(const std::string& key) {
+  std::optional<YAML::Node> found = GetValue(key);
+  if (found) resolved_[key] = YAML::Clone(*found);
+  return found;
+}
+
 std::string YamlSection::Where(const std::string& key) const {
   // Locate the key itself (dotted keys descend), so a missing or bad value still points at
   // its line; fall back to the innermost mapping that exists.

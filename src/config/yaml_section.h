@@ -54,6 +54,9 @@ class YamlSection {
   ppcbed::Regressor Regressor(const std::string& key);
   // A scalar (read as a 1-list) or a sequence of scalars, as text.
   std::vector<std::string> Strings(const std::string& key, std::optional<std::vector<std::string>> fallback = std::nullopt);
+  // The value of `key` as written, any shape (a binding converts it to its own types); resolved
+  // as written. Empty when the key is absent (a null is refused as for every key).
+  std::optional<YAML::Node> Node(const std::string& key);
   // The keys of this mapping, in the document's order (none are marked read).
   std::vector<std::string> Keys() const;
   // A nested mapping. A missing optional section reads as empty.

@@ -1,6 +1,7 @@
 #include "controllers/registry.h"
 
 #include <algorithm>
+#include <mutex>
 #include <stdexcept>
 
 #include "math/matrix_rows.h"
@@ -115,9 +116,7 @@ std::unique_ptr<Controller> MakeFunnel(YamlSection& p, int order) {
   return std::make_unique<FunnelController>(params, order);
 }
 
-}  // namespace
-
-const std::vector<ControllerEntry>& ControllerRegistry() {
+const std::vector<ControllerEntry>& BuiltInControllers() {
   static const std::vector<ControllerEntry> registry = {
       {"pid", "saturated PID tracking y_d: conditional or back-calculation anti-windup, derivative on the error or "
        "the measurement, an output filter",
@@ -135,11 +134,65 @@ const std::vector<ControllerEntry>& ControllerRegistry() {
   return registry;
 }
 
+// Run-time registrations; a copy is taken under the lock, so a sweep's threads never see one
+// change under them.
+struct Registered {
+  std::mutex mutex;
+  std::vector<ControllerEntry> entries;
+};
+
+Registered& RunTimeControllers() {
+  static Registered registered;
+  return registered;
+}
+
+}  // namespace
+
+std::vector<ControllerEntry> ControllerRegistry() {
+  std::vector<ControllerEntry> all = BuiltInControllers();
+  Registered& r = RunTimeControllers();
+  const std::lock_guard<std::mutex> lock(r.mutex);
+  all.insert(all.end(), r.entries.begin(), r.entries.end());
+  return all;
+}
+
+bool IsBuiltInController(const std::string& name) {
+  const auto& built_in = BuiltInControllers();
+  return std::any_of(built_in.begin(), built_in.end(), [&](const auto& e) { return e.name == name; });
+}
+
+void RegisterController(ControllerEntry entry) {
+  if (entry.name.empty()) throw std::invalid_argument("a controller needs a name");
+  if (IsBuiltInController(entry.name)) {
+    throw std::invalid_argument("'" + entry.name + "' is a built-in controller's name; choose another");
+  }
+  if (std::find(entry.keys.begin(), entry.keys.end(), "name") == entry.keys.end()) entry.keys.push_back("name");
+  Registered& r = RunTimeControllers();
+  const std::lock_guard<std::mutex> lock(r.mutex);
+  for (auto& e : r.entries) {
+    if (e.name == entry.name) {
+      e = std::move(entry);
+      return;
+    }
+  }
+  r.entries.push_back(std::move(entry));
+}
+
+bool UnregisterController(const std::string& name) {
+  Registered& r = RunTimeControllers();
+  const std::lock_guard<std::mutex> lock(r.mutex);
+  const auto it = std::find_if(r.entries.begin(), r.entries.end(), [&](const auto& e) { return e.name == name; });
+  if (it == r.entries.end()) return false;
+  r.entries.erase(it);
+  return true;
+}
+
 std::unique_ptr<Controller> MakeController(YamlSection& section, int plant_order) {
+  const std::vector<ControllerEntry> registry = ControllerRegistry();
   std::vector<std::string> names;
-  for (const auto& entry : ControllerRegistry()) names.push_back(entry.name);
+  for (const auto& entry : registry) names.push_back(entry.name);
   const std::string name = section.String("name", std::nullopt, names);
-  for (const auto& entry : ControllerRegistry()) {
+  for (const auto& entry : registry) {
     if (entry.name != name) continue;
     try {
       std::unique_ptr<Controller> controller = entry.make(section, plant_order);

@@ -1,5 +1,5 @@
 // The explicit registry of controllers (no static self-registration): the CLI and the
-// scenario loader choose from it by `controller.name`.
+// scenario loader choose from it by `controller.name`. A binding adds its own at run time.
 #pragma once
 
 #include <functional>
@@ -22,7 +22,18 @@ struct ControllerEntry {
   std::function<std::unique_ptr<Controller>(YamlSection& params, int plant_order)> make;
 };
 
-const std::vector<ControllerEntry>& ControllerRegistry();
+// The built-in controllers, then those registered at run time, in the order registered.
+std::vector<ControllerEntry> ControllerRegistry();
+
+// Adds a controller made outside the library (a binding's controller written in its own
+// language) under entry.name, so that scenarios, sweeps and leagues name it like a built-in
+// one; an earlier registration of that name is replaced. Safe from any thread. Throws
+// std::invalid_argument when the name is empty or a built-in controller's.
+void RegisterController(ControllerEntry entry);
+// Whether `name` is a built-in controller's.
+bool IsBuiltInController(const std::string& name);
+// Removes a run-time registration; false when there was none of that name.
+bool UnregisterController(const std::string& name);
 
 // Reads `name` and the parameters from `section`, rejects unknown keys and locates any
 // ParameterError at its key's line. Throws ConfigError.

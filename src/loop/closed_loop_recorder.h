@@ -47,6 +47,8 @@ class ClosedLoopRecorder {
   }
 
   bool running() const { return metrics_.status == RunStatus::kOk; }
+  RunStatus status() const { return metrics_.status; }
+  const std::string& reason() const { return metrics_.reason; }
   // `end_time` is reached with error `e_end` when the run completed.
   RunMetrics Finish(bool completed, double end_time, double e_end, std::vector<std::string> warnings);
 

@@ -11,6 +11,7 @@ const char* ToString(RunStatus status) {
     case RunStatus::kDiverged: return "diverged";
     case RunStatus::kUnbounded: return "unbounded";
     case RunStatus::kInterrupted: return "interrupted";
+    case RunStatus::kControllerError: return "controller_error";
   }
   return "?";
 }

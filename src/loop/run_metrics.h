@@ -10,7 +10,8 @@
 namespace ppcbed {
 
 // kUnbounded: the funnel P reopened wider than at the first update after t = 0 (docs/errors.md).
-enum class RunStatus { kOk, kViolated, kDiverged, kUnbounded, kInterrupted };
+// kControllerError: the controller could not give a command (controller_failure.h).
+enum class RunStatus { kOk, kViolated, kDiverged, kUnbounded, kInterrupted, kControllerError };
 const char* ToString(RunStatus status);
 
 // Against the scenario's spec (performance_spec.h), for any controller.

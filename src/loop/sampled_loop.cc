@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "base/number_format.h"
+#include "loop/controller_failure.h"
 
 namespace ppcbed {
 
@@ -94,12 +95,16 @@ bool SampledLoop::Advance(const double* outside) {
   ended_ = true;  // until the update has passed every check
   if (recorder_->StopRequested(t)) return false;
   context_.t = t;
-  if (k_ > 0) Sample();
   context_.reference = reference_.Sample(t);
   const Eigen::VectorXd& x = TrueState();
   if (!recorder_->StateOk(t, x)) return false;
   out_.funnel_violated = false;
-  controller_.Evaluate(context_, s_, &out_);
+  try {
+    controller_.Evaluate(context_, s_, &out_);
+  } catch (const ControllerFailure& failure) {
+    recorder_->End(RunStatus::kControllerError, t, "controller", NAN, failure.what());
+    return false;
+  }
   if (!recorder_->OutputOk(t, x[0] - context_.reference.value[0], out_)) {
     if (!std::isfinite(out_.v)) recorder_->ExplainEnd(controller_.NonFiniteCause(context_));
     return false;
@@ -117,6 +122,7 @@ bool SampledLoop::Advance(const double* outside) {
   controller_.ProjectState(&s_);
   ++k_;
   ended_ = k_ == updates_;
+  if (!ended_) Sample();  // now, so that measured_state() is what the next update will see
   return !ended_;
 }
 

@@ -63,11 +63,17 @@ class SampledLoop {
   double period() const { return period_; }
   // The true plant state now.
   const Eigen::VectorXd& state() const { return plant_.state(); }
-  // The state the controller saw at the last update (the true one without sensors).
+  // The state the controller sees at the next update, through the sensors (the true one
+  // without them); the last one seen once the episode has ended.
   const Eigen::VectorXd& measured_state() const { return context_.x; }
+  // y_d and its derivatives at time().
+  SignalSample reference() const { return reference_.Sample(time()); }
   const Eigen::VectorXd& controller_state() const { return s_; }
   // The controller's last evaluation (command, state derivative, signals).
   const ControlOutput& output() const { return out_; }
+  // kOk until a check ends the episode, then why (a completed episode stays kOk).
+  RunStatus status() const { return recorder_->status(); }
+  const std::string& end_reason() const { return recorder_->reason(); }
   // Updates whose command came from outside (Step(v)).
   long outside_commands() const { return outside_commands_; }
 

@@ -233,6 +233,14 @@ PreparedRun PrepareRun(const std::string& scenario_file, const std::vector<std::
   return PrepareDocument(LoadScenarioDocument(scenario_file, overrides), scenario_file, cache, nullptr);
 }
 
+PreparedRun PrepareRun(const std::string& scenario_file, const std::vector<std::string>& overrides,
+                       std::unique_ptr<Controller> controller, ModelCache* cache) {
+  if (!controller) throw std::invalid_argument("PrepareRun: no controller given");
+  ScenarioDocument doc = LoadScenarioDocument(scenario_file, overrides);
+  doc.root.remove("controller");
+  return PrepareDocument(doc, scenario_file, cache, std::move(controller));
+}
+
 PreparedRun PrepareRun(const Scenario& scenario, const YAML::Node& controller, const std::string& label,
                        ModelCache* cache) {
   return PrepareDocument(DocumentOf(scenario, &controller, label), label, cache, nullptr);

@@ -33,6 +33,11 @@ struct PreparedRun {
 PreparedRun PrepareRun(const std::string& scenario_file, const std::vector<std::string>& overrides,
                        ModelCache* cache = nullptr);
 
+// The scenario file with `controller` in place of its `controller:` section (which is not
+// read; the resolved scenario names the controller as `controller.name`).
+PreparedRun PrepareRun(const std::string& scenario_file, const std::vector<std::string>& overrides,
+                       std::unique_ptr<Controller> controller, ModelCache* cache = nullptr);
+
 // A scenario built in code, with the `controller:` section as a file would give it (e.g.
 // {name: sappc, delta: 3}): prepared exactly as a file holding both (ScenarioYaml), with the
 // same checks; errors name `label` and the key (there are no lines). A relative model path is

@@ -1,5 +1,7 @@
 #include "run/run_folder.h"
 
+#include "trace/array_trace_sink.h"
+
 #include <chrono>
 #include <filesystem>
 
@@ -64,12 +66,13 @@ void RunFolder::WriteSummary(const PreparedRun& run, const RunMetrics& metrics, 
   WriteFileAtomically((fs::path(dir_) / "summary.json").string(), SummaryJson(run, metrics, wall_time_s, video));
 }
 
-RunReport ExecuteRun(PreparedRun& run, const std::string& out_dir, const std::atomic<bool>* stop) {
+RunReport ExecuteRun(PreparedRun& run, const std::string& out_dir, const std::atomic<bool>* stop, TraceSink* copy) {
   RunFolder folder(run, out_dir);
   RunReport report;
   report.out_dir = out_dir;
+  TeeTraceSink both(folder.trace(), copy);
   const auto start = std::chrono::steady_clock::now();
-  report.metrics = SimulatePrepared(run, folder.trace(), stop);
+  report.metrics = SimulatePrepared(run, copy != nullptr ? &both : folder.trace(), stop);
   folder.CloseTrace();
   report.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   folder.WriteSummary(run, report.metrics, report.wall_time_s);

@@ -60,8 +60,10 @@ class RunFolder {
   BackgroundTraceSink trace_{&csv_};
 };
 
-// Runs `run` into `out_dir` (which PrepareOutputFolder has claimed) and writes its three files.
-// Throws IoError on a write failure.
-RunReport ExecuteRun(PreparedRun& run, const std::string& out_dir, const std::atomic<bool>* stop = nullptr);
+// Runs `run` into `out_dir` (which PrepareOutputFolder has claimed) and writes its three files;
+// with `copy`, every trace row also goes there (a binding's arrays). Throws IoError on a write
+// failure.
+RunReport ExecuteRun(PreparedRun& run, const std::string& out_dir, const std::atomic<bool>* stop = nullptr,
+                     TraceSink* copy = nullptr);
 
 }  // namespace ppcbed

@@ -53,7 +53,10 @@ std::vector<ControllerChoice> ResolveControllers(const std::string& base_scenari
       continue;
     }
     const fs::path sibling = base.parent_path() / (prefix + "_" + c + ".yaml");
-    if (!prefix.empty() && fs::exists(sibling)) {
+    if (!IsBuiltInController(c)) {
+      // Registered at run time (a Python controller): its section replaces the scenario's whole.
+      choices.push_back({c, base_scenario, {"controller={name: " + c + "}"}});
+    } else if (!prefix.empty() && fs::exists(sibling)) {
       choices.push_back({c, sibling.string(), {}});
     } else {
       choices.push_back({c, base_scenario, {"controller.name=" + c}});

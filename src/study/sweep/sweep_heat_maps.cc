@@ -14,6 +14,16 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// The status legend: every status a sweep of built-in controllers writes, and controller_error
+// (the last) only where a row has it.
+std::vector<std::string> StatusCategories(const CsvTable& csv, size_t column) {
+  std::vector<std::string> categories = SweepStatuses();
+  const bool failed = std::any_of(csv.rows.begin(), csv.rows.end(),
+                                  [&](const auto& row) { return row[column] == categories.back(); });
+  if (!failed) categories.pop_back();
+  return categories;
+}
+
 // A grid axis as the heat map labels it: its values where they are numbers, else 0, 1, 2, …
 HeatMapAxis AxisOf(const Json& axis) {
   HeatMapAxis h;
@@ -40,7 +50,7 @@ HeatMapSpec SpecFor(const Metric& metric, const CsvTable& csv, const Json& grid_
   spec.y = y;
   spec.missing_label = metric.missing;
   const bool status = metric.column == "status";
-  if (status) spec.categories = SweepStatuses();
+  if (status) spec.categories = StatusCategories(csv, csv.Column(metric.column));
   const size_t cells = x.values.size() * std::max<size_t>(1, y.values.size());
   for (const auto& controller : grid_json["controllers"]) {
     HeatMapPanel panel;

@@ -49,7 +49,8 @@ const std::vector<std::string>& SweepMetricColumns() {
 }
 
 const std::vector<std::string>& SweepStatuses() {
-  static const std::vector<std::string> statuses = {"ok", "violated", "diverged", "unbounded", "interrupted", "invalid"};
+  static const std::vector<std::string> statuses = {"ok",          "violated", "diverged",        "unbounded",
+                                                    "interrupted", "invalid",  "controller_error"};
   return statuses;
 }
 

@@ -12,7 +12,8 @@
 
 namespace ppcbed {
 
-// The metric columns after the grid keys, and the status words a row may carry.
+// The metric columns after the grid keys, and the status words a row may carry (the last,
+// controller_error, only with a controller written in another language).
 const std::vector<std::string>& SweepMetricColumns();
 const std::vector<std::string>& SweepStatuses();
 
