@@ -5,6 +5,8 @@ MAKEFLAGS += --no-print-directory
 FUZZ_SECONDS ?= 60
 FUZZ_RUNS ?= 60000
 FUZZ_SEED ?= 1
+# The interpreter the Python module is built for and tested with (python/CMakeLists.txt).
+PPCBED_PYTHON ?= /usr/bin/python3
 
 .PHONY: deps build demo test fuzz sanitize bench clean
 
@@ -17,7 +19,7 @@ deps:
 UNITY = -DCMAKE_UNITY_BUILD=ON
 
 build: deps
-	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(UNITY) >/dev/null
+	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DPPCBED_PYTHON=$(PPCBED_PYTHON) $(UNITY) >/dev/null
 	@cmake --build $(BUILD) -j $(JOBS)
 
 # The main job on its default scenario.
@@ -35,10 +37,11 @@ test: build fuzz sanitize
 # Line tables are all a sanitizer report needs of the debug information (file:line in every
 # frame); full -g made the heaviest file 13 % slower to compile and its object twice as large.
 # The benchmarks are built and checked to run in the Release configuration only: timed under
-# the sanitizers they measure nothing.
+# the sanitizers they measure nothing. The Python module is left out there too: an instrumented
+# extension needs the sanitizer runtime preloaded into the interpreter.
 SANITIZE_CONFIGURE = CC=clang CXX=clang++ cmake -S . -B build-sanitize -DPPCBED_SANITIZE=ON -DPPCBED_FUZZ=ON \
 	-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -gline-tables-only -DNDEBUG" \
-	-DPPCBED_WITH_BENCH=OFF $(UNITY) >/dev/null
+	-DPPCBED_WITH_BENCH=OFF -DPPCBED_WITH_PYTHON=OFF $(UNITY) >/dev/null
 
 # libFuzzer on the scenario and --set parsers, and on the readers of ppcbed's own output files,
 # each from its corpus in the repo: FUZZ_RUNS inputs from FUZZ_SEED (repeatable), at most
@@ -60,6 +63,7 @@ sanitize: deps
 bench: build
 	@./scripts/install-deps.sh --bench
 	@for b in controller_bench stepping_bench sweep_bench video_bench; do echo "== $$b"; $(BUILD)/bench/$$b || exit 1; done
+	@echo "== python_bench"; PYTHONPATH=$(BUILD)/python PPCBED_EXECUTABLE=$(BUILD)/ppcbed $(PPCBED_PYTHON) bench/python_bench.py
 
 clean:
 	rm -rf $(BUILD) build-sanitize

@@ -25,6 +25,9 @@ packages=(
   poppler-utils            # pdfinfo: the tests check the PDF figures parse and their page size
   chromium                 # headless: the tests load each report.html in a real browser
   clang libclang-rt-14-dev # libFuzzer for the scenario fuzz target (make fuzz)
+  # The Python module (python/), built for Debian's /usr/bin/python3, its tests and notebook
+  python3-dev pybind11-dev python3-numpy python3-pytest python3-pandas python3-matplotlib
+  python3-nbconvert python3-ipykernel
 )
 
 if [ "${1:-}" = "--bench" ]; then

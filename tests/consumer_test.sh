@@ -20,3 +20,16 @@ cat "$work/out.txt"
 grep -q '"status": "ok"' "$work/out.txt"
 grep -q '"controller": "sappc"' "$work/out.txt"
 grep -q '^t = 4 s' "$work/out.txt"
+
+# The Python package, when it was built: importable from the install alone, and it runs.
+site=$(find "$work/prefix" -type d -name ppcbed -path "*-packages/ppcbed" | head -1)
+if [ -n "$site" ]; then
+  python=$(grep -oP '^PYTHON = "\K[^"]+' "$site/_build_info.py")
+  (cd "$work" && PYTHONPATH=$(dirname "$site") "$python" -c "
+import ppcbed, sys
+assert ppcbed.__file__.startswith('$work/prefix'), ppcbed.__file__
+r = ppcbed.run('$source/scenarios/paper/e3_sappc.yaml')
+assert r.status == 'ok' and r.trace.rows == 5000, r
+print('python: import ppcbed from', ppcbed.__file__, '->', r.status)
+")
+fi

@@ -1,0 +1,152 @@
+#include "bindings.h"
+#include "python_runs.h"
+
+#include <pybind11/stl.h>
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+
+#include "python_controller.h"
+#include "python_interrupt.h"
+#include "python_yaml.h"
+#include "render/trace_plot.h"
+#include "report/reports.h"
+#include "run/run_folder.h"
+#include "run/summary_json.h"
+#include "study/run_execution.h"
+
+namespace ppcbed::python {
+namespace {
+
+const char* RoleName(OutputRole role) {
+  switch (role) {
+    case OutputRole::kPlain: return "plain";
+    case OutputRole::kTime: return "time";
+    case OutputRole::kState: return "state";
+    case OutputRole::kReference: return "reference";
+    case OutputRole::kError: return "error";
+    case OutputRole::kCommand: return "command";
+    case OutputRole::kApplied: return "applied";
+    case OutputRole::kFunnel: return "funnel";
+    case OutputRole::kFunnelIndex: return "funnel_index";
+    case OutputRole::kDecayRate: return "decay_rate";
+  }
+  return "plain";
+}
+
+struct RunOutput {
+  std::string summary_json;
+  std::string out_dir;
+  std::string report;           // report.html, when written
+  std::string video;            // video.mp4, when rendered
+  bool interrupted = false;
+};
+
+// The run into `out` as `ppcbed run` makes it: trace, summary, resolved scenario, report.html;
+// with `video`, video.mp4 and plot.png too. The GIL is released by the caller.
+RunOutput RunIntoFolder(PreparedRun& run, const std::string& out, bool force, bool video, TraceSink* copy,
+                        const std::atomic<bool>* stop) {
+  RunOutput o;
+  o.out_dir = out;
+  PrepareOutputFolder(out, force);
+  if (video) {
+    std::vector<PreparedRun> runs;
+    runs.push_back(std::move(run));
+    VideoRequest request;
+    request.path = out + "/video.mp4";
+    std::optional<VideoResult> result;
+    // The copy sink is not threaded through ExecuteRuns: the caller reads trace.csv instead.
+    ExecuteRuns(runs, {out}, stop, &request, &result);
+    run = std::move(runs.front());
+    PlotRun(out, out + "/plot.png");
+    if (result) o.video = result->path;
+  } else {
+    ExecuteRun(run, out, stop, copy);
+  }
+  o.report = WriteRunReport(out);
+  o.summary_json = ReadJsonFile(out + "/summary.json").dump();
+  return o;
+}
+
+py::tuple Run(const std::string& scenario, const std::vector<std::string>& overrides, const py::object& controller,
+              const std::string& out, bool force, bool video) {
+  PreparedRun run = PrepareFor(scenario, overrides, controller);
+  ArrayTraceSink memory(TraceRows(run));
+  RunOutput o;
+  {
+    StopOnInterrupt interrupt;
+    py::gil_scoped_release release;
+    if (!out.empty()) {
+      o = RunIntoFolder(run, out, force, video, &memory, interrupt.flag());
+    } else {
+      const auto start = std::chrono::steady_clock::now();
+      const RunMetrics metrics = SimulatePrepared(run, &memory, interrupt.flag());
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      o.summary_json = SummaryJson(run, metrics, wall);
+    }
+    o.interrupted = interrupt.interrupted();
+  }
+  py::dict files;
+  if (!out.empty()) {
+    files["dir"] = o.out_dir;
+    files["report"] = o.report;
+    if (!o.video.empty()) files["video"] = o.video;
+  }
+  return py::make_tuple(o.summary_json, memory.rows() > 0 ? TraceArrays(memory) : py::object(py::none()),
+                        run.resolved_yaml, files, o.interrupted);
+}
+
+}  // namespace
+
+PreparedRun PrepareFor(const std::string& scenario, const std::vector<std::string>& overrides,
+                       const py::object& controller) {
+  if (controller.is_none()) return PrepareRun(scenario, overrides);
+  if (py::isinstance<py::str>(controller) && controller.cast<std::string>() == "outside") {
+    return PrepareRun(scenario, overrides, std::make_unique<OutsideCommandController>());
+  }
+  return PrepareRun(scenario, overrides, std::make_unique<PythonController>(controller));
+}
+
+long TraceRows(const PreparedRun& run) {
+  const double updates = std::floor(run.options.duration / run.options.control_period + 1e-9);
+  return static_cast<long>(updates / run.options.trace_every) + 2;
+}
+
+py::tuple TraceArrays(ArrayTraceSink& trace) {
+  py::list columns;
+  for (const auto& c : trace.columns().entries()) columns.append(py::make_tuple(c.name, c.unit, RoleName(c.role)));
+  const long rows = trace.rows();
+  const long cols = trace.columns().size();
+  auto* buffer = new std::vector<double>(trace.TakeValues());
+  py::capsule owner(buffer, [](void* p) { delete static_cast<std::vector<double>*>(p); });
+  const auto size = static_cast<py::ssize_t>(sizeof(double));
+  py::array_t<double> values({static_cast<py::ssize_t>(rows), static_cast<py::ssize_t>(cols)},
+                             {static_cast<py::ssize_t>(cols) * size, size}, buffer->data(), owner);
+  return py::make_tuple(columns, values);
+}
+
+void BindRuns(py::module_& m) {
+  m.def("override_value", [](const py::handle value) { return OverrideValue(value); }, py::arg("value"));
+  m.def("run", &Run, py::arg("scenario"), py::arg("overrides"), py::arg("controller"), py::arg("out"),
+        py::arg("force"), py::arg("video"));
+  m.def(
+      "prepare",
+      [](const std::string& scenario, const std::vector<std::string>& overrides, const py::object& controller) {
+        const PreparedRun run = PrepareFor(scenario, overrides, controller);
+        py::dict info;
+        info["resolved_yaml"] = run.resolved_yaml;
+        info["controller"] = run.controller_name;
+        info["order"] = run.plant->order();
+        info["duration"] = run.options.duration;
+        info["control_period"] = run.options.control_period;
+        info["input_limit"] = run.plant->input_limit();
+        info["engine"] = run.scenario.engine;
+        info["has_spec"] = run.options.spec.Active();
+        info["divergence_limit"] = run.options.divergence_limit;
+        return info;
+      },
+      py::arg("scenario"), py::arg("overrides"), py::arg("controller") = py::none());
+}
+
+}  // namespace ppcbed::python

@@ -1,0 +1,147 @@
+// ppcbed.sweep and ppcbed.league in C++: the library's studies with the GIL released, their
+// progress sent to a Python callable from the study's own thread, Ctrl-C as a stop request.
+#include <pybind11/stl.h>
+
+#include "python_interrupt.h"
+#include "bindings.h"
+#include "report/reports.h"
+#include "study/league/league.h"
+#include "study/league/league_suite.h"
+#include "study/sweep/sweep.h"
+#include "study/sweep/sweep_grid.h"
+
+namespace ppcbed::python {
+namespace {
+
+// Progress to `callback(event, a, b, c)`: ("progress", unit, done, total), ("end", …),
+// ("notice", message, …). An exception in the callback stops the study; it is raised after.
+class PythonObserver : public StudyObserver {
+ public:
+  PythonObserver(py::object callback, const StopOnInterrupt& interrupt)
+      : callback_(std::move(callback)), interrupt_(interrupt) {}
+
+  const std::atomic<bool>* stop() const override { return &stop_; }
+  void Progress(const std::string& unit, long done, long total) override { Call("progress", unit, done, total); }
+  void ProgressEnd() override { Call("end", "", 0, 0); }
+  void Notice(const std::string& message) override { Call("notice", message, 0, 0); }
+
+  // Rethrows what the callback raised.
+  void RaiseIfFailed() {
+    if (error_) std::rethrow_exception(error_);
+  }
+
+ private:
+  void Call(const char* event, const std::string& text, long a, long b) {
+    if (interrupt_.interrupted()) stop_.store(true);
+    if (callback_.is_none() || error_) return;
+    py::gil_scoped_acquire gil;
+    try {
+      callback_(event, text, a, b);
+    } catch (py::error_already_set&) {
+      error_ = std::current_exception();
+      stop_.store(true);
+    }
+  }
+
+  py::object callback_;
+  const StopOnInterrupt& interrupt_;
+  std::atomic<bool> stop_{false};
+  std::exception_ptr error_;
+};
+
+py::dict Sweep(const SweepOptions& options, const py::object& progress) {
+  StopOnInterrupt interrupt;
+  PythonObserver observer(progress, interrupt);
+  SweepOutcome outcome;
+  std::string report;
+  {
+    py::gil_scoped_release release;
+    outcome = RunSweep(options, &observer);
+    if (outcome.complete && ParseShard(options.shard).count == 1) report = WriteSweepReport(options.out_dir);
+  }
+  observer.RaiseIfFailed();
+  py::dict d;
+  d["complete"] = outcome.complete;
+  d["interrupted"] = interrupt.interrupted();
+  d["previous_rows"] = outcome.previous_rows;
+  d["written"] = outcome.written;
+  d["counts"] = outcome.counts;
+  d["threads"] = outcome.threads;
+  d["heat_maps"] = outcome.heat_maps;
+  d["wall_s"] = outcome.wall_s;
+  d["csv_path"] = outcome.csv_path;
+  d["manifest_path"] = outcome.manifest_path;
+  d["report"] = report;
+  return d;
+}
+
+py::dict League(const LeagueOptions& options, const py::object& progress) {
+  StopOnInterrupt interrupt;
+  PythonObserver observer(progress, interrupt);
+  LeagueOutcome outcome;
+  std::string report;
+  {
+    py::gil_scoped_release release;
+    outcome = RunLeague(options, &observer);
+    if (outcome.complete && !outcome.sharded) report = WriteLeagueReport(options.out_dir, outcome.markdown, outcome.tasks);
+  }
+  observer.RaiseIfFailed();
+  py::dict d;
+  d["complete"] = outcome.complete;
+  d["interrupted"] = interrupt.interrupted();
+  d["interrupted_task"] = outcome.interrupted_task;
+  d["sharded"] = outcome.sharded;
+  d["markdown"] = outcome.markdown;
+  d["md_path"] = outcome.md_path;
+  d["json_path"] = outcome.json_path;
+  d["tasks"] = outcome.tasks;
+  d["report"] = report;
+  return d;
+}
+
+py::list Suite(const std::string& path) {
+  py::list tasks;
+  for (const LeagueTask& t : ReadLeagueSuite(path).tasks) {
+    py::dict task;
+    task["name"] = t.name;
+    task["where"] = t.where;
+    task["scenario"] = t.scenario;
+    task["controllers"] = t.controllers;
+    task["grid"] = t.grid;
+    task["quick_grid"] = t.quick_grid;
+    task["sets"] = t.sets;
+    tasks.append(task);
+  }
+  return tasks;
+}
+
+}  // namespace
+
+void BindStudies(py::module_& m) {
+  py::class_<SweepOptions>(m, "SweepOptions")
+      .def(py::init<>())
+      .def_readwrite("scenario", &SweepOptions::scenario)
+      .def_readwrite("grids", &SweepOptions::grids)
+      .def_readwrite("sets", &SweepOptions::sets)
+      .def_readwrite("controllers", &SweepOptions::controllers)
+      .def_readwrite("threads", &SweepOptions::threads)
+      .def_readwrite("shard", &SweepOptions::shard)
+      .def_readwrite("resume", &SweepOptions::resume)
+      .def_readwrite("force", &SweepOptions::force)
+      .def_readwrite("out_dir", &SweepOptions::out_dir);
+  py::class_<LeagueOptions>(m, "LeagueOptions")
+      .def(py::init<>())
+      .def_readwrite("suite", &LeagueOptions::suite)
+      .def_readwrite("out_dir", &LeagueOptions::out_dir)
+      .def_readwrite("threads", &LeagueOptions::threads)
+      .def_readwrite("shard", &LeagueOptions::shard)
+      .def_readwrite("resume", &LeagueOptions::resume)
+      .def_readwrite("force", &LeagueOptions::force)
+      .def_readwrite("quick", &LeagueOptions::quick)
+      .def_readwrite("merge", &LeagueOptions::merge);
+  m.def("sweep", &Sweep, py::arg("options"), py::arg("progress"));
+  m.def("league", &League, py::arg("options"), py::arg("progress"));
+  m.def("read_suite", &Suite, py::arg("path"));
+}
+
+}  // namespace ppcbed::python
