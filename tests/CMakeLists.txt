@@ -35,6 +35,7 @@ ppcbed_test(core_tests ppcbed_core
   plant/mujoco_plant_test.cc
   plant/parameter_change_test.cc
   plant/pendulum_model_test.cc
+  trace/array_trace_sink_test.cc
   trace/background_trace_sink_test.cc
   loop/simulation_test.cc
   loop/yardstick_test.cc
@@ -42,6 +43,7 @@ ppcbed_test(core_tests ppcbed_core
   loop/stressors/sensor_channel_test.cc
 )
 ppcbed_test(controllers_tests ppcbed_controllers
+  controllers/registry_test.cc
   controllers/saturated_pid_test.cc
   controllers/low_complexity_ppc_test.cc
   controllers/funnel_controller_test.cc

@@ -21,10 +21,13 @@ void BindBench(py::module_& m) {
         const mjModel* model = run.model.get();
         const long steps = updates * std::lround(run.options.control_period / model->opt.timestep);
         DataPtr data = MakeData(model);
-        py::gil_scoped_release release;
-        const auto start = std::chrono::steady_clock::now();
-        for (long i = 0; i < steps; ++i) mj_step(model, data.get());
-        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        double seconds = 0;
+        {
+          py::gil_scoped_release release;
+          const auto start = std::chrono::steady_clock::now();
+          for (long i = 0; i < steps; ++i) mj_step(model, data.get());
+          seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        }
         return py::make_tuple(steps, seconds);
       },
       py::arg("scenario"), py::arg("overrides"), py::arg("updates"));

@@ -121,3 +121,13 @@ def test_a_python_controller_in_a_threaded_sweep_gives_the_rows_of_one_thread(tm
 def test_a_built_in_name_cannot_be_taken():
     with pytest.raises(ValueError, match="built-in"):
         ppcbed.register_controller(SaturatedPD, name="pid")
+
+
+def test_a_raising_controller_is_a_row_of_its_own_in_a_sweep(tmp_path):
+    sw = ppcbed.sweep(E3, grid={"initial.x1": [0.2, 0.6]}, controllers=[Broken(), "gppc"], out=tmp_path / "s",
+                      progress=False)
+    status = dict(zip(zip(sw.rows["controller"], sw.rows["initial.x1"]), sw.rows["status"]))
+    assert status[("broken", 0.2)] == "controller_error" and status[("gppc", 0.2)] == "ok"
+    assert "ZeroDivisionError" in sw.rows["message"][0]
+    svg = open(next(p for p in sw.heat_maps if p.endswith("heatmap_status.svg"))).read()
+    assert "controller_error" in svg

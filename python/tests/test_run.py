@@ -18,8 +18,9 @@ def test_run_in_memory_gives_the_trace_bits_and_summary_of_the_command_line(tmp_
     assert res.trace.values.shape == expected.shape
     assert np.array_equal(res.trace.values, expected)  # exact: trace.csv holds round-trip text
     summary = json.loads((out / "summary.json").read_text())
-    for d in (summary, res.summary):
+    for d in (summary, res.summary):  # how long, and how the recorded programs ran (compiled yet or not)
         d.pop("wall_time_s", None)
+        d.pop("programs", None)
     assert res.summary == summary
     assert res.resolved_yaml == (out / "scenario.resolved.yaml").read_text()
 

@@ -19,8 +19,9 @@ def test_stepping_to_the_end_gives_the_run_summary_and_trace():
         steps += 1
     assert steps == sim.updates == 5000 and sim.time == pytest.approx(5.0)
     summary = sim.finish()
-    for d in (summary, res.summary):
+    for d in (summary, res.summary):  # how long, and how the recorded programs ran (compiled yet or not)
         d.pop("wall_time_s")
+        d.pop("programs")
     assert summary == res.summary
     assert np.array_equal(sim.trace().values, res.trace.values)
 

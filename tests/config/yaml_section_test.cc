@@ -33,6 +33,16 @@ TEST(YamlSectionTest, ReadsTypedValuesAndRecordsDefaults) {
   EXPECT_EQ(s.Resolved()["missing"].as<std::string>(), "0.25");
 }
 
+TEST(YamlSectionTest, ANodeIsReadAsWrittenAndResolved) {
+  YamlSection s = Section("m: {a: 1, b: [x, y]}\nnothing: null\n");
+  const std::optional<YAML::Node> m = s.Node("m");
+  ASSERT_TRUE(m.has_value());
+  EXPECT_EQ((*m)["b"][1].as<std::string>(), "y");
+  EXPECT_FALSE(s.Node("absent").has_value());
+  EXPECT_NE(ErrorOf([&] { s.Node("nothing"); }).find("nothing: has no value"), std::string::npos);
+  EXPECT_EQ(s.Resolved()["m"]["a"].as<int>(), 1);
+}
+
 TEST(YamlSectionTest, ResolvedDoublesRoundTripExactly) {
   YamlSection s = Section("x: 0.1\n");
   const double x = s.Double("x");

@@ -10,6 +10,7 @@
 
 #include "captured_run.h"
 #include "loop/continuous_loop.h"
+#include "loop/controller_failure.h"
 #include "run/summary_json.h"
 #include "test_support.h"
 #include "trace_capture.h"
@@ -112,6 +113,59 @@ TEST(SampledLoopTest, ResetStartsTheEpisodeAgainAndASeedChangesTheNoise) {
   ASSERT_EQ(reseeded.first.size(), first.first.size());
   const int measured = trace.Column("x2_measured");
   EXPECT_NE(reseeded.first[1][measured], first.first[1][measured]);
+}
+
+// What a caller reads between steps is what the next update sees: the measurement through the
+// sensors (traced as x_measured in the row of that update), y_d at time().
+TEST(SampledLoopTest, TheMeasuredStateBetweenStepsIsWhatTheNextUpdateSees) {
+  PreparedRun run = PrepareRun(SourcePath("scenarios/stressors/msd_sensors_sappc.yaml"), {"duration=0.05"});
+  TraceCapture trace;
+  SampledLoop loop(*run.plant, *run.controller, run.options, &trace);
+  std::vector<Eigen::VectorXd> seen;
+  std::vector<double> references;
+  while (!loop.done()) {
+    seen.push_back(loop.measured_state());
+    references.push_back(loop.reference().value[0]);
+    loop.Step();
+  }
+  ASSERT_EQ(seen.size(), trace.rows.size());
+  const int x1 = trace.Column("x1_measured"), x2 = trace.Column("x2_measured"), yd = trace.Column("yd");
+  for (size_t k = 0; k < seen.size(); ++k) {
+    ASSERT_EQ(seen[k][0], trace.rows[k][x1]) << k;
+    ASSERT_EQ(seen[k][1], trace.rows[k][x2]) << k;
+    ASSERT_EQ(references[k], trace.rows[k][yd]) << k;
+  }
+}
+
+// A controller that cannot command at t = 0.02 s: the run ends there as controller_error, with
+// the rows before it traced and the reason kept.
+class FailingController : public Controller {
+ public:
+  std::string name() const override { return "failing"; }
+  Eigen::VectorXd InitialState(const ControlContext&) const override { return {}; }
+  void Evaluate(const ControlContext& context, const Eigen::VectorXd&, ControlOutput* output) const override {
+    if (context.t >= 0.02 - 1e-12) throw ControllerFailure("no command at t = 0.02 s");
+    output->v = 1.0;
+  }
+};
+
+TEST(SampledLoopTest, AControllerFailureEndsTheRunAndKeepsItsRows) {
+  PreparedRun run = PrepareRun(SourcePath("scenarios/paper/e3_sappc.yaml"), {"duration=0.1"},
+                               std::make_unique<FailingController>());
+  EXPECT_EQ(run.controller_name, "failing");
+  EXPECT_NE(run.resolved_yaml.find("name: failing"), std::string::npos);
+  EXPECT_EQ(run.resolved_yaml.find("rho1"), std::string::npos) << "the file's controller section was not left out";
+  TraceCapture trace;
+  SampledLoop loop(*run.plant, *run.controller, run.options, &trace);
+  loop.StepToEnd();
+  EXPECT_EQ(loop.status(), RunStatus::kControllerError);
+  const RunMetrics m = loop.Finish();
+  EXPECT_EQ(m.status, RunStatus::kControllerError);
+  EXPECT_EQ(std::string(ToString(m.status)), "controller_error");
+  EXPECT_EQ(m.reason, "no command at t = 0.02 s");
+  EXPECT_EQ(trace.rows.size(), 20u);
+  ASSERT_TRUE(m.failure_time.has_value());
+  EXPECT_DOUBLE_EQ(*m.failure_time, 0.02);
 }
 
 // The continuous-time loop stepped by hand, one output period at a time, is the run
