@@ -61,8 +61,8 @@ def run_against_command_line(work):
     return same
 
 
-def stepping(duration):
-    sets = {"duration": duration}
+def stepping(duration, timestep):
+    sets = {"duration": duration, "physics.timestep": timestep}
     sc = ppcbed.load_scenario(E3, set=sets)
     updates = int(round(duration / sc.info["control_period"]))
 
@@ -107,7 +107,10 @@ def trace_access():
 def main():
     with tempfile.TemporaryDirectory() as work:
         same = run_against_command_line(work)
-    stepping(1.0 if QUICK else 20.0)
+    # The case (10 mj_step per 1 ms update), then the shipped E3 (one mj_step per update),
+    # where the fixed cost of each update weighs ten times as much.
+    for timestep in (0.0001,) if QUICK else (0.0001, 0.001):
+        stepping(1.0 if QUICK else 20.0, timestep)
     trace_access()
     return 0 if same else 1
 

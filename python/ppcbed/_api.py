@@ -66,10 +66,7 @@ def run(scenario, controller=None, out=None, force=False, video=False, set=None)
     summary, trace, resolved, files, interrupted = _ppcbed.run(
         sc.path, sc.overrides, controller, os.fspath(out) if out is not None else "", force, video)
     summary = json.loads(summary)
-    if trace is None and files.get("dir"):
-        trace = Trace.read_csv(os.path.join(files["dir"], "trace.csv"))
-    elif trace is not None:
-        trace = Trace(*trace)
+    trace = Trace(*trace) if trace is not None else None
     result = RunResult(summary, trace, resolved, files)
     if interrupted:
         raise KeyboardInterrupt("ppcbed.run interrupted at t = %s s; what it wrote is kept" % summary["end_time"])
@@ -121,12 +118,17 @@ def _out_dir(out, kind):
 
 
 def sweep(scenario, grid, controllers=None, threads=0, out=None, set=None, shard="1/1", resume=False,
-          force=False, progress=True):
+          force=False, progress=True, controller=None):
     """A sweep, as `ppcbed sweep`: every controller at every grid point, `threads` at once (0: every
     core), into `out` (a new temporary folder when None). `controllers`: names, scenario files,
     or Python controller objects (shared by their runs; see ControllerBase). `progress`: True for a
-    text bar, a callable progress(done, total, unit), or False. Returns a SweepResult; Ctrl-C
-    ends it with the rows so far kept (resume=True continues) and raises KeyboardInterrupt."""
+    text bar, a callable progress(done, total, unit), or False. `controller=obj` is short for
+    controllers=[obj]. Returns a SweepResult; Ctrl-C ends it with the rows so far kept
+    (resume=True continues) and raises KeyboardInterrupt."""
+    if controller is not None:
+        if controllers:
+            raise TypeError("sweep: give controller= or controllers=, not both")
+        controllers = [controller]
     sc = _scenario(scenario)
     options = _ppcbed.SweepOptions()
     options.scenario = sc.path

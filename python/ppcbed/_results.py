@@ -18,14 +18,6 @@ class Trace(Mapping):
         self.values = values
         self._index = {name: i for i, name in enumerate(self.names)}
 
-    @classmethod
-    def read_csv(cls, path):
-        """A trace.csv written by ppcbed (units and roles are not in the file: "-", "plain")."""
-        with open(path, newline="") as f:
-            names = next(csv.reader(f))
-        values = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
-        return cls([(n, "-", "plain") for n in names], values)
-
     def __getitem__(self, name):
         try:
             return self.values[:, self._index[name]]

@@ -111,7 +111,10 @@ class PpcbedEnv(_Env):
             self.np_random = np.random.default_rng(seed)
         if seed is not None:
             self.action_space.seed(seed)
-        self._sim.reset(seed=seed)
+        # Without a seed, the next episode's sensor noise comes from the environment's own stream,
+        # so episodes differ from each other and still repeat from the first seed on.
+        sensor_seed = seed if seed is not None else int(self.np_random.integers(0, 2 ** 31 - 1))
+        self._sim.reset(seed=sensor_seed)
         self._ended = False
         return self._observation(), {"t": self._sim.time}
 

@@ -1,4 +1,3 @@
-#include "bindings.h"
 #include "python_controller.h"
 
 #include <pybind11/eigen.h>
@@ -9,6 +8,7 @@
 
 #include "base/input_error.h"
 #include "base/number_format.h"
+#include "bindings.h"
 #include "config/yaml_section.h"
 #include "loop/controller_failure.h"
 #include "python_yaml.h"

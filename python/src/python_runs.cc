@@ -1,12 +1,14 @@
-#include "bindings.h"
 #include "python_runs.h"
 
 #include <pybind11/stl.h>
 
 #include <chrono>
 #include <cmath>
+#include <fstream>
 #include <memory>
 
+#include "bindings.h"
+#include "loop/closed_loop_recorder.h"
 #include "python_controller.h"
 #include "python_interrupt.h"
 #include "python_yaml.h"
@@ -15,6 +17,7 @@
 #include "run/run_folder.h"
 #include "run/summary_json.h"
 #include "study/run_execution.h"
+#include "trace/trace_reader.h"
 
 namespace ppcbed::python {
 namespace {
@@ -43,6 +46,22 @@ struct RunOutput {
   bool interrupted = false;
 };
 
+// ExecuteRuns takes no copy sink: the trace it wrote is read back into `copy`, with the
+// columns' units and roles of the run's layout.
+void CopyTraceFile(const PreparedRun& run, const std::string& path, TraceSink* copy) {
+  const OutputLayout layout = TraceLayout(run.plant->order(), *run.controller, run.options.sensors.Active());
+  copy->Begin(layout);
+  std::ifstream file(path);
+  std::string header, first_row;
+  if (!std::getline(file, header) || !std::getline(file, first_row)) return;  // a run that ended at t = 0
+  const TraceTable table(path);
+  std::vector<double> row(static_cast<size_t>(layout.size()));
+  for (size_t r = 0; r < table.rows(); ++r) {
+    for (int c = 0; c < layout.size(); ++c) row[static_cast<size_t>(c)] = table.Column(layout[c].name)[r];
+    copy->Row(row);
+  }
+}
+
 // The run into `out` as `ppcbed run` makes it: trace, summary, resolved scenario, report.html;
 // with `video`, video.mp4 and plot.png too. The GIL is released by the caller.
 RunOutput RunIntoFolder(PreparedRun& run, const std::string& out, bool force, bool video, TraceSink* copy,
@@ -56,9 +75,9 @@ RunOutput RunIntoFolder(PreparedRun& run, const std::string& out, bool force, bo
     VideoRequest request;
     request.path = out + "/video.mp4";
     std::optional<VideoResult> result;
-    // The copy sink is not threaded through ExecuteRuns: the caller reads trace.csv instead.
     ExecuteRuns(runs, {out}, stop, &request, &result);
     run = std::move(runs.front());
+    CopyTraceFile(run, out + "/trace.csv", copy);
     PlotRun(out, out + "/plot.png");
     if (result) o.video = result->path;
   } else {

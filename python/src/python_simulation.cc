@@ -9,9 +9,9 @@
 #include <optional>
 
 #include "base/input_error.h"
+#include "bindings.h"
 #include "loop/controller_failure.h"
 #include "loop/sampled_loop.h"
-#include "bindings.h"
 #include "python_runs.h"
 #include "run/summary_json.h"
 

@@ -2,8 +2,8 @@
 // progress sent to a Python callable from the study's own thread, Ctrl-C as a stop request.
 #include <pybind11/stl.h>
 
-#include "python_interrupt.h"
 #include "bindings.h"
+#include "python_interrupt.h"
 #include "report/reports.h"
 #include "study/league/league.h"
 #include "study/league/league_suite.h"

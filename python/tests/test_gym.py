@@ -69,6 +69,17 @@ def test_seeds_make_episodes_repeat_sensor_noise_included():
     assert np.array_equal(episode(7), episode(7))
     assert not np.array_equal(episode(7), episode(8))
 
+    def two_episodes(seed):
+        env = ppcbed.gym.make("e3_msd_sensors")
+        first = [env.reset(seed=seed)[0]] + [env.step([0.0])[0] for _ in range(10)]
+        second = [env.reset()[0]] + [env.step([0.0])[0] for _ in range(10)]
+        return np.array(first), np.array(second)
+
+    a1, a2 = two_episodes(7)
+    b1, b2 = two_episodes(7)
+    assert np.array_equal(a1, b1) and np.array_equal(a2, b2)  # the sequence repeats from the seed
+    assert not np.array_equal(a1, a2)  # an unseeded reset draws new noise
+
 
 def test_a_scenario_without_a_spec_is_refused_with_what_to_do():
     with pytest.raises(ppcbed.InputError, match="spec"):

@@ -131,3 +131,21 @@ def test_a_raising_controller_is_a_row_of_its_own_in_a_sweep(tmp_path):
     assert "ZeroDivisionError" in sw.rows["message"][0]
     svg = open(next(p for p in sw.heat_maps if p.endswith("heatmap_status.svg"))).read()
     assert "controller_error" in svg
+
+
+def test_a_python_controller_gets_the_video_plot_and_report_of_a_built_in_one(tmp_path):
+    res = ppcbed.run(E3, controller=FunnelPD(), out=tmp_path / "v", video=True, set={"duration": 0.5})
+    assert res.status == "ok"
+    for name in ("video.mp4", "plot.png", "report.html", "trace.csv"):
+        assert (tmp_path / "v" / name).stat().st_size > 0, name
+    summary = json.loads((tmp_path / "v" / "summary.json").read_text())
+    assert summary["video"]["complete"] and summary["video"]["frames"] == 16
+    assert res.trace.rows == 500 and res.trace.roles["P"] == "funnel" and res.trace.units["t"] == "s"
+    assert "video.mp4" in (tmp_path / "v" / "report.html").read_text()
+
+
+def test_sweep_takes_one_controller_by_keyword(tmp_path, pd):
+    sw = ppcbed.sweep(E3, grid={"initial.x1": [0.3]}, controller=pd, out=tmp_path / "s", progress=False)
+    assert list(sw.rows["controller"]) == ["SaturatedPD"]
+    with pytest.raises(TypeError, match="not both"):
+        ppcbed.sweep(E3, grid={"initial.x1": [0.3]}, controller=pd, controllers=["gppc"], progress=False)
