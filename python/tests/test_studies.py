@@ -62,3 +62,36 @@ def test_a_bad_suite_is_an_input_error(tmp_path):
     bad.write_text("rule: x\ntasks:\n  t:\n    scenario: nowhere.yaml\n")
     with pytest.raises(ppcbed.InputError, match="suite.yaml"):
         ppcbed.league(bad, out=tmp_path / "l", progress=False)
+
+
+def test_ctrl_c_stops_a_sweep_keeps_its_rows_and_resume_completes_it(tmp_path):
+    import os
+    import signal
+    import subprocess
+    import sys
+    import textwrap
+
+    out = tmp_path / "s"
+    code = textwrap.dedent("""
+        import sys, numpy as np, ppcbed
+        def progress(done, total, unit):
+            print("progress", done, flush=True)
+        try:
+            ppcbed.sweep(%r, grid={"initial.x1": np.linspace(-1, 1, 400)}, threads=1, out=%r, progress=progress)
+        except KeyboardInterrupt as stopped:
+            print("stopped:", stopped, flush=True)
+            sys.exit(3)
+    """ % (E3, str(out)))
+    child = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, text=True, env=os.environ)
+    for line in child.stdout:  # waits for the sweep to be under way, however slow the machine
+        if line.startswith("progress") and int(line.split()[1]) > 0:
+            child.send_signal(signal.SIGINT)
+            break
+    rest = child.stdout.read()
+    assert child.wait(timeout=120) == 3, rest
+    assert "stopped: ppcbed.sweep interrupted" in rest
+    rows = len(open(out / "sweep.csv").read().splitlines()) - 1
+    assert 0 < rows < 400
+    done = ppcbed.sweep(E3, grid={"initial.x1": np.linspace(-1, 1, 400)}, threads=1, out=out, resume=True,
+                        progress=False)
+    assert done.complete and done.outcome["previous_rows"] == rows and len(done.rows["index"]) == 400
