@@ -49,54 +49,74 @@ class PythonObserver : public StudyObserver {
   std::exception_ptr error_;
 };
 
-py::dict Sweep(const SweepOptions& options, const py::object& progress) {
+// Runs `study(observer)` with the GIL released, its progress to `progress`, and returns its
+// result with the run's `interrupted` (Ctrl-C) in the dict `fill` makes of it.
+template <typename Study, typename Fill>
+py::dict Observed(const py::object& progress, Study study, Fill fill) {
   StopOnInterrupt interrupt;
   PythonObserver observer(progress, interrupt);
-  SweepOutcome outcome;
-  std::string report;
+  decltype(study(observer)) result;
   {
     py::gil_scoped_release release;
-    outcome = RunSweep(options, &observer);
-    if (outcome.complete && ParseShard(options.shard).count == 1) report = WriteSweepReport(options.out_dir);
+    result = study(observer);
   }
   observer.RaiseIfFailed();
-  py::dict d;
-  d["complete"] = outcome.complete;
+  py::dict d = fill(result);
   d["interrupted"] = interrupt.interrupted();
-  d["previous_rows"] = outcome.previous_rows;
-  d["written"] = outcome.written;
-  d["counts"] = outcome.counts;
-  d["threads"] = outcome.threads;
-  d["heat_maps"] = outcome.heat_maps;
-  d["wall_s"] = outcome.wall_s;
-  d["csv_path"] = outcome.csv_path;
-  d["manifest_path"] = outcome.manifest_path;
-  d["report"] = report;
   return d;
 }
 
+// The sweep, then its report.html when it is complete and whole, as `ppcbed sweep` writes it.
+py::dict Sweep(const SweepOptions& options, const py::object& progress) {
+  using Done = std::pair<SweepOutcome, std::string>;
+  return Observed(
+      progress,
+      [&](StudyObserver& observer) {
+        Done done{RunSweep(options, &observer), ""};
+        if (done.first.complete && ParseShard(options.shard).count == 1) done.second = WriteSweepReport(options.out_dir);
+        return done;
+      },
+      [](const Done& done) {
+        const SweepOutcome& o = done.first;
+        py::dict d;
+        d["complete"] = o.complete;
+        d["previous_rows"] = o.previous_rows;
+        d["written"] = o.written;
+        d["counts"] = o.counts;
+        d["threads"] = o.threads;
+        d["heat_maps"] = o.heat_maps;
+        d["wall_s"] = o.wall_s;
+        d["csv_path"] = o.csv_path;
+        d["manifest_path"] = o.manifest_path;
+        d["report"] = done.second;
+        return d;
+      });
+}
+
+// The league, then its report.html when complete and not sharded, as `ppcbed league` writes it.
 py::dict League(const LeagueOptions& options, const py::object& progress) {
-  StopOnInterrupt interrupt;
-  PythonObserver observer(progress, interrupt);
-  LeagueOutcome outcome;
-  std::string report;
-  {
-    py::gil_scoped_release release;
-    outcome = RunLeague(options, &observer);
-    if (outcome.complete && !outcome.sharded) report = WriteLeagueReport(options.out_dir, outcome.markdown, outcome.tasks);
-  }
-  observer.RaiseIfFailed();
-  py::dict d;
-  d["complete"] = outcome.complete;
-  d["interrupted"] = interrupt.interrupted();
-  d["interrupted_task"] = outcome.interrupted_task;
-  d["sharded"] = outcome.sharded;
-  d["markdown"] = outcome.markdown;
-  d["md_path"] = outcome.md_path;
-  d["json_path"] = outcome.json_path;
-  d["tasks"] = outcome.tasks;
-  d["report"] = report;
-  return d;
+  using Done = std::pair<LeagueOutcome, std::string>;
+  return Observed(
+      progress,
+      [&](StudyObserver& observer) {
+        Done done{RunLeague(options, &observer), ""};
+        const LeagueOutcome& o = done.first;
+        if (o.complete && !o.sharded) done.second = WriteLeagueReport(options.out_dir, o.markdown, o.tasks);
+        return done;
+      },
+      [](const Done& done) {
+        const LeagueOutcome& o = done.first;
+        py::dict d;
+        d["complete"] = o.complete;
+        d["interrupted_task"] = o.interrupted_task;
+        d["sharded"] = o.sharded;
+        d["markdown"] = o.markdown;
+        d["md_path"] = o.md_path;
+        d["json_path"] = o.json_path;
+        d["tasks"] = o.tasks;
+        d["report"] = done.second;
+        return d;
+      });
 }
 
 py::list Suite(const std::string& path) {
