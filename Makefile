@@ -18,12 +18,20 @@ deps:
 # tests out. A plain `cmake` configure compiles every file on its own.
 UNITY = -DCMAKE_UNITY_BUILD=ON
 
+CONFIGURE = cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DPPCBED_PYTHON=$(PPCBED_PYTHON) $(UNITY)
+
 build: deps
-	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DPPCBED_PYTHON=$(PPCBED_PYTHON) $(UNITY) >/dev/null
+	@$(CONFIGURE) -DBUILD_TESTING=ON -DPPCBED_WITH_BENCH=ON >/dev/null
 	@cmake --build $(BUILD) -j $(JOBS)
 
-# The main job on its default scenario.
-demo: build
+# The main job on its default scenario. Only what it runs is installed and built — the program
+# and, for the README's Python lines, the module — quietly: the log is printed when the build fails.
+demo:
+	@./scripts/install-deps.sh --demo
+	@$(CONFIGURE) -DBUILD_TESTING=OFF -DPPCBED_WITH_BENCH=OFF >/dev/null
+	@echo "make demo: building the ppcbed program and the Python module (log: $(BUILD)/demo-build.log)"
+	@cmake --build $(BUILD) -j $(JOBS) --target ppcbed _ppcbed > $(BUILD)/demo-build.log 2>&1 || \
+	  { cat $(BUILD)/demo-build.log; exit 1; }
 	@./scripts/demo.sh $(BUILD)
 
 # Every test: the fuzz target for a bounded time, the suite under ASan+UBSan, then the

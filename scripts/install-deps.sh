@@ -2,6 +2,8 @@
 # Installs the Debian 12 packages ppcbed builds and tests with. Idempotent: when every
 # package is already present it prints nothing and touches nothing.
 #   scripts/install-deps.sh           build and test
+#   scripts/install-deps.sh --demo    only what `make demo` builds and runs (the program, the
+#                                     Python module, a video): no test tools
 #   scripts/install-deps.sh --bench   also the baseline of bench/video_bench (MuJoCo's record
 #                                     sample, Xvfb for it, ffmpeg)
 set -euo pipefail
@@ -14,7 +16,6 @@ packages=(
   libyaml-cpp-dev          # scenario files
   nlohmann-json3-dev       # summary.json
   libcli11-dev             # command line
-  libgtest-dev             # tests (GoogleTest, gtest_discover_tests)
   libboost-dev             # Boost.Odeint for the reference ODE engine
   libssl-dev               # SHA-256 (OpenSSL's libcrypto) for the compiled-program cache
   libsundials-dev          # CVODE (BDF) for stiff continuous-time runs
@@ -22,17 +23,21 @@ packages=(
   libopencv-videoio-dev    # MP4 (H.264 through FFmpeg's libx264), in the video module only
   libosmesa6-dev           # off-screen OpenGL for MuJoCo's renderer (no display server)
   libcairo2-dev libpango1.0-dev fonts-dejavu-core  # every figure: PNG/PDF drawing, Unicode text
+  python3-dev pybind11-dev python3-numpy  # the Python module (python/), for Debian's /usr/bin/python3
+)
+test_packages=(
+  libgtest-dev             # tests (GoogleTest, gtest_discover_tests)
   poppler-utils            # pdfinfo: the tests check the PDF figures parse and their page size
   chromium                 # headless: the tests load each report.html in a real browser
   clang libclang-rt-14-dev # libFuzzer for the scenario fuzz target (make fuzz)
-  # The Python module (python/), built for Debian's /usr/bin/python3, its tests and notebook
-  python3-dev pybind11-dev python3-numpy python3-pytest python3-pandas python3-matplotlib
-  python3-nbconvert python3-ipykernel
+  python3-pytest python3-pandas python3-matplotlib python3-nbconvert python3-ipykernel  # Python tests, notebook
 )
 
-if [ "${1:-}" = "--bench" ]; then
-  packages+=(libmujoco-samples xvfb xauth ffmpeg)
-fi
+case "${1:-}" in
+  --demo) ;;
+  --bench) packages+=("${test_packages[@]}" libmujoco-samples xvfb xauth ffmpeg) ;;
+  *) packages+=("${test_packages[@]}") ;;
+esac
 
 missing=()
 for p in "${packages[@]}"; do

@@ -73,11 +73,19 @@ bool ClosedLoopRecorder::StateOk(double t, const Eigen::VectorXd& x) {
   return true;
 }
 
-bool ClosedLoopRecorder::OutputOk(double t, double e, const ControlOutput& out) {
+bool ClosedLoopRecorder::OutputOk(double t, double e, double e_measured, const ControlOutput& out) {
   if (out.funnel_violated && out.violated_signal >= 0) {
     const std::string name = signals_[out.violated_signal].name;
     End(RunStatus::kViolated, t, name, out.signals[out.violated_signal],
         std::string("|").append(name).append("| reached 1: an inner funnel of the controller was left"));
+    return false;
+  }
+  if (out.funnel_violated && measured_columns_ && funnel_ >= 0) {
+    // The controller judges its funnel by what it measures; the true error is said beside it.
+    End(RunStatus::kViolated, t, "e_measured", e_measured,
+        "the measured |e| = " + FormatDouble(std::abs(e_measured)) + " reached the performance function P = " +
+            FormatDouble(out.signals[funnel_]) + " (the controller judges its funnel by the measured error; the true e was " +
+            FormatDouble(e) + ")");
     return false;
   }
   if (out.funnel_violated) {

@@ -32,10 +32,11 @@ class ClosedLoopRecorder {
   bool StopRequested(double t);
   // False (and the run's end recorded) when the plant state is not finite or out of range.
   bool StateOk(double t, const Eigen::VectorXd& x);
-  // False (and the run's end recorded) when the controller left the funnel, the true error
-  // `e` did while the controller saw a faulty measurement, its funnel reopened past the first
-  // finite P after t = 0, or it produced NaN.
-  bool OutputOk(double t, double e, const ControlOutput& out);
+  // False (and the run's end recorded) when the controller left the funnel (by the error it
+  // measured, `e_measured`, which differs from the true `e` only with sensor faults), the true
+  // error did while the measured one was inside, its funnel reopened past the first finite P
+  // after t = 0, or it produced NaN.
+  bool OutputOk(double t, double e, double e_measured, const ControlOutput& out);
   // One trace row: the true state at t, the command and the input applied from t on; the
   // measured state the controller saw when the trace has its columns.
   void Record(double t, const Eigen::VectorXd& x, const Eigen::VectorXd& measured, double yd, double v, double u,

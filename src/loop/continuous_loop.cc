@@ -86,7 +86,8 @@ bool ContinuousLoop::Step() {
   if (!recorder_.StateOk(t_k, x_)) return false;
   out_.funnel_violated = false;
   controller_.Evaluate(context_, s_, &out_);
-  if (!recorder_.OutputOk(t_k, x_[0] - context_.reference.value[0], out_)) return false;
+  const double e = x_[0] - context_.reference.value[0];
+  if (!recorder_.OutputOk(t_k, e, e, out_)) return false;  // no sensors in continuous time
   recorder_.Record(t_k, x_, x_, context_.reference.value[0], out_.v, Saturate(out_.v), out_.signals);
 
   const Eigen::Index m = s_.size();

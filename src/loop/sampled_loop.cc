@@ -105,7 +105,7 @@ bool SampledLoop::Advance(const double* outside) {
     recorder_->End(RunStatus::kControllerError, t, "controller", NAN, failure.what());
     return false;
   }
-  if (!recorder_->OutputOk(t, x[0] - context_.reference.value[0], out_)) {
+  if (!recorder_->OutputOk(t, x[0] - context_.reference.value[0], context_.x[0] - context_.reference.value[0], out_)) {
     if (!std::isfinite(out_.v)) recorder_->ExplainEnd(controller_.NonFiniteCause(context_));
     return false;
   }

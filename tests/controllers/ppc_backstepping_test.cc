@@ -148,7 +148,8 @@ TEST_P(LyapunovIdentityTest, VDotEqualsMinusSumOfCkZkSquared) {
   for (int attempt = 0; attempt < 2000 && checked < 50; ++attempt) {
     const double t = 0.05 + 1.5 * (u(rng) + 1);
     Eigen::VectorXd s = Eigen::VectorXd::Zero(out.state_dot.size());
-    s.head(2) = Eigen::Vector2d(4 * u(rng), 4 * u(rng));
+    s[0] = 4 * u(rng);  // θ̂, entry by entry: a Vector2d temporary here made GCC 12 warn falsely
+    s[1] = 4 * u(rng);  // (-Wstringop-overread in Eigen's packet copy)
     int k = 2;
     if (decay == DecayLaw::kAdaptive) {
       s[k++] = 1.0 + 2 * (u(rng) + 1);  // δ

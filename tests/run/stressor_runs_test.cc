@@ -100,6 +100,23 @@ TEST(StressorRunTest, TheTrueErrorLeavingTheFunnelEndsTheRun) {
   EXPECT_NE(run.metrics.reason.find("true |e|"), std::string::npos) << run.metrics.reason;
 }
 
+// Measurement noise on x1 makes the controller's measured error leave its funnel while the true
+// one is well inside: the run says it was the measured error, with its value, P and the true e.
+TEST(StressorRunTest, AViolationOfTheMeasuredErrorSaysSo) {
+  const CapturedRun run = RunCaptured(kE3, {"sensors.noise_std.x1=0.004"});
+  const RunMetrics& m = run.metrics;
+  ASSERT_EQ(m.status, RunStatus::kViolated);
+  EXPECT_EQ(m.failure_signal, "e_measured");
+  EXPECT_NE(m.reason.find("the measured |e| = "), std::string::npos) << m.reason;
+  EXPECT_NE(m.reason.find("the true e was "), std::string::npos) << m.reason;
+  // The last traced row is the update before; its P bounds the measured error that left it.
+  const std::vector<double> P = run.trace.Values("P"), e = run.trace.Values("e");
+  ASSERT_FALSE(P.empty());
+  EXPECT_GT(std::abs(m.failure_value), 0.8 * P.back()) << "the measured error was not near P";
+  EXPECT_LT(std::abs(e.back()), 0.5 * P.back()) << "the true error was near P: not the case this test is about";
+  EXPECT_LT(m.max_e_over_P, 0.5);
+}
+
 TEST(StressorRunTest, TheActuatorDelayAppliesTheCommandDPeriodsLate) {
   const CapturedRun run = RunCaptured(kE3, With({"actuator.delay=3"}));
   const std::vector<double> v = run.trace.Values("v"), u = run.trace.Values("u");
