@@ -60,6 +60,10 @@ bool ContinuousLoop::Derivative(double t, const double* y, double* dy) {
   trial_s_ = Eigen::Map<const Eigen::VectorXd>(y + n_, m);
   trial_.funnel_violated = false;
   controller_.Evaluate(trial_context_, trial_s_, &trial_);
+  if (trial_.funnel_violated) {
+    left_signal_ = trial_.violated_signal;
+    left_value_ = left_signal_ >= 0 ? trial_.signals[left_signal_] : y[0] - trial_context_.reference.value[0];
+  }
   if (trial_.funnel_violated || !std::isfinite(trial_.v)) return false;
   plant_.Derivative(t, trial_context_.x, Saturate(trial_.v), &x_dot_);
   for (int i = 0; i < n_; ++i) dy[i] = x_dot_[i];
@@ -95,7 +99,7 @@ bool ContinuousLoop::Step() {
   for (Eigen::Index i = 0; i < m; ++i) y_[static_cast<size_t>(n_ + i)] = s_[i];
   const IntegrationOutcome outcome = integrator_->Integrate(t_k, static_cast<double>(k_ + 1) * period_, &y_, restarted_);
   if (outcome.kind == IntegrationOutcome::Kind::kLeftFunnel) {
-    recorder_.End(RunStatus::kViolated, outcome.t, "e", NAN, "|e| reached the performance function P inside the integrator");
+    EndInsideTheIntegrator(outcome.t);
     return false;
   }
   if (outcome.kind != IntegrationOutcome::Kind::kReached) {
@@ -110,6 +114,18 @@ bool ContinuousLoop::Step() {
   ++k_;
   ended_ = k_ == updates_;
   return !ended_;
+}
+
+// Said as the sampled loop says it: the inner funnel that was left, or |e| against P, with the
+// value at the evaluation that left it.
+void ContinuousLoop::EndInsideTheIntegrator(double t) {
+  if (left_signal_ >= 0) {
+    const std::string name = controller_.signals()[left_signal_].name;
+    recorder_.End(RunStatus::kViolated, t, name, left_value_,
+                  "|" + name + "| reached 1 inside the integrator: an inner funnel of the controller was left");
+  } else {
+    recorder_.End(RunStatus::kViolated, t, "e", left_value_, "|e| reached the performance function P inside the integrator");
+  }
 }
 
 RunMetrics ContinuousLoop::Finish() {

@@ -74,7 +74,12 @@ class ContinuousLoop {
   ClosedLoopRecorder recorder_;
   ControlContext context_, trial_context_;
   Eigen::VectorXd s_, x_, x_dot_, trial_s_;
+  void EndInsideTheIntegrator(double t);
+
   ControlOutput out_, trial_;
+  // The last trial evaluation that left a funnel: which signal (-1: |e| ≥ P) and its value.
+  int left_signal_ = -1;
+  double left_value_ = 0.0;
   std::unique_ptr<ContinuousIntegrator> integrator_;
   std::vector<double> y_;
   bool restarted_ = true;

@@ -92,5 +92,20 @@ TEST(FunnelControllerTest, SaturationBreaksItOnE3) {
   EXPECT_NEAR(*r.metrics.failure_time, 2.72, 0.01);
 }
 
+// In continuous time the same inner funnel is left inside the integrator, and reported as the
+// sampled loop reports it: the signal e1 with its value, not |e| against P (both integrators).
+TEST(FunnelControllerTest, AnInnerFunnelLeftInContinuousTimeIsNamed) {
+  for (const char* integrator : {"dopri5", "cvode"}) {
+    const testing::CapturedRun r =
+        RunCaptured(SourcePath("scenarios/paper/e3_funnel.yaml"),
+                    {"engine=ode", "ode.continuous=true", std::string("ode.integrator=") + integrator});
+    EXPECT_EQ(r.metrics.status, RunStatus::kViolated) << integrator;
+    EXPECT_EQ(r.metrics.failure_signal, "e1") << integrator;
+    EXPECT_TRUE(std::isfinite(r.metrics.failure_value)) << integrator;
+    EXPECT_NE(r.metrics.reason.find("inner funnel"), std::string::npos) << r.metrics.reason;
+    EXPECT_NEAR(*r.metrics.failure_time, 2.72, 0.01) << integrator;  // where the sampled loop leaves it
+  }
+}
+
 }  // namespace
 }  // namespace ppcbed
