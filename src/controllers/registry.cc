@@ -52,6 +52,17 @@ ppc::PpcParams ReadPpcCommon(YamlSection& p, int order, ppc::DecayLaw decay) {
   params.gamma = RowsToMatrix(p.Matrix("gamma", r));
   params.psi_inf = p.Double("psi_inf");
   params.theta_max = p.Double("theta_max");
+  // Read only when given, so that the resolved scenarios of the paper's operator stay as they were.
+  p.Allow("projection");
+  p.Allow("projection_width");
+  if (p.Has("projection")) {
+    params.projection = p.String("projection", std::nullopt, {"discontinuous", "smooth"}) == "smooth"
+                            ? ppc::Projection::kSmooth
+                            : ppc::Projection::kDiscontinuous;
+  }
+  if (params.projection == ppc::Projection::kSmooth || p.Has("projection_width")) {
+    params.projection_width = p.Double("projection_width");
+  }
   const std::vector<double> theta0 = p.Vector("theta_hat0", std::vector<double>(r, 0.0));
   params.theta_hat0 = Eigen::Map<const Eigen::VectorXd>(theta0.data(), static_cast<Eigen::Index>(theta0.size()));
   params.saturation = p.Bool("saturation", order >= 2);
@@ -91,7 +102,7 @@ std::unique_ptr<Controller> MakeGppc(YamlSection& p, int order) {
 // The keys of ReadPpcCommon, then the controller's own.
 std::vector<std::string> PpcKeys(std::vector<std::string> own) {
   std::vector<std::string> keys = {"name",       "c",          "phi1",       "phi2",       "phi3",       "phi4",
-                                   "input_gain", "gamma",      "psi_inf",    "theta_max",  "theta_hat0",
+                                   "input_gain", "gamma",      "psi_inf",    "theta_max",  "theta_hat0", "projection", "projection_width",
                                    "saturation", "compensator", "lambda",    "nonlinear_damping",
                                    "psi_form",   "adaptation_term"};
   keys.insert(keys.end(), own.begin(), own.end());

@@ -105,6 +105,66 @@ TEST(PpcBacksteppingTest, ParameterEstimateStaysInTheBallWhenDrivenToTheBound) {
   EXPECT_GT(max_norm, 10.0 - 1e-9) << "the trajectory reached the bound";
 }
 
+// The smooth operator: Γτ up to ‖θ̂‖ = θM (continuous there, unlike the paper's), the whole
+// outward part removed at θM + ε, a fraction between; and the property the proofs use,
+// θ̃ᵀΓ⁻¹(Proj(Γτ) − Γτ) ≥ 0 for every ‖θ‖ ≤ θM, on random samples with a non-diagonal Γ.
+TEST(PpcBacksteppingTest, SmoothProjectionIsContinuousAndKeepsTheLyapunovInequality) {
+  PpcParams p = MsdParams(DecayLaw::kAdaptive);
+  p.gamma << 50, 10, 10, 20;
+  p.projection = Projection::kSmooth;
+  p.projection_width = 1.0;  // θM = 10: the layer is 10 ≤ ‖θ̂‖ ≤ 11
+  const PpcBackstepping smooth(p, 2);
+  PpcParams q = p;
+  q.projection = Projection::kDiscontinuous;
+  const PpcBackstepping paper(q, 2);
+  const Eigen::Vector2d direction = Eigen::Vector2d(3, 4).normalized(), gamma_tau(7, 2);
+  EXPECT_EQ(smooth.Project(10.0 * direction, gamma_tau), gamma_tau) << "c = 0 on ‖θ̂‖ = θM";
+  EXPECT_NE(paper.Project(10.0 * direction, gamma_tau), gamma_tau);
+  const Eigen::VectorXd full = smooth.Project(11.0 * direction, gamma_tau);
+  EXPECT_LT((full - paper.Project(11.0 * direction, gamma_tau)).norm(), 1e-12) << "c = 1 at θM + ε";
+  EXPECT_NEAR((11.0 * direction).dot(full), 0.0, 1e-9);
+  const Eigen::VectorXd half = smooth.Project(10.5 * direction, gamma_tau);
+  EXPECT_GT((10.5 * direction).dot(half), 0.0);
+  EXPECT_LT((10.5 * direction).dot(half), (10.5 * direction).dot(gamma_tau));
+
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const Eigen::Matrix2d gamma_inv = p.gamma.inverse();
+  int active = 0;
+  for (int i = 0; i < 5000; ++i) {
+    const Eigen::Vector2d theta_hat = (10.0 + 1.0 * (u(rng) + 1) / 2) * Eigen::Vector2d(u(rng), u(rng)).normalized();
+    const Eigen::Vector2d theta = 10.0 * std::abs(u(rng)) * Eigen::Vector2d(u(rng), u(rng)).normalized();
+    const Eigen::Vector2d tau(5 * u(rng), 5 * u(rng));
+    const Eigen::Vector2d change = smooth.Project(theta_hat, p.gamma * tau) - p.gamma * tau;
+    if (change.norm() > 0) ++active;
+    EXPECT_GE((theta - theta_hat).dot(gamma_inv * change), -1e-9) << i;
+  }
+  EXPECT_GT(active, 1000) << "the samples hardly met the layer";
+}
+
+TEST(PpcBacksteppingTest, SmoothProjectionKeepsTheEstimateInTheWidenedBall) {
+  PpcParams p = MsdParams(DecayLaw::kAdaptive);
+  p.gamma << 50, 10, 10, 20;
+  p.projection = Projection::kSmooth;
+  p.projection_width = 0.5;
+  const PpcBackstepping controller(p, 2);
+  EXPECT_EQ(controller.ThetaBound(), 10.5);
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0, 1);
+  Eigen::VectorXd s = Eigen::VectorXd::Zero(controller.states().size());
+  double max_norm = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const Eigen::Vector2d tau(5 + noise(rng), 3 + noise(rng));
+    s.head(2) += 1e-3 * controller.Project(s.head(2), p.gamma * tau);
+    controller.ProjectState(&s);
+    max_norm = std::max(max_norm, s.head(2).norm());
+  }
+  EXPECT_LE(max_norm, 10.5);
+  EXPECT_GT(max_norm, 10.0) << "the estimate entered the boundary layer";
+  p.projection_width = 0;
+  EXPECT_EQ(ConstructorError(p), "projection_width: must be a positive number (got 0)");
+}
+
 // Along the exact flow of the unsaturated, undisturbed MSD (θ known to the test only),
 // Table I gives V̇ = −c1 z1² − c2 z2² while the projection is inactive, V = ½z1² + ½z2² +
 // ½θ̃ᵀΓ⁻¹θ̃. The derivative is a central difference along the flow, so this checks the whole

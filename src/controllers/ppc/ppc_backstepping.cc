@@ -74,6 +74,7 @@ void PpcBackstepping::CheckParameters() {
   if (p.theta_hat0.size() != r_) {
     throw ParameterError("theta_hat0", "needs " + std::to_string(r_) + " entries (got " + std::to_string(p.theta_hat0.size()) + ")");
   }
+  if (p.projection == Projection::kSmooth) RequirePositive(p.projection_width, "projection_width", "");
   if (p.theta_hat0.norm() > p.theta_max) {
     throw ParameterError("theta_hat0", "has norm " + Quote(p.theta_hat0.norm()) + " > theta_max " + Quote(p.theta_max));
   }
@@ -198,18 +199,34 @@ ParameterVector PpcBackstepping::Project(Eigen::Ref<const Eigen::VectorXd> theta
                                          Eigen::Ref<const Eigen::VectorXd> gamma_tau) const {
   const double bound2 = params_.theta_max * params_.theta_max;
   const double outward = theta.dot(gamma_tau);  // ∇𝒫ᵀΓτ / 2 for 𝒫 = ‖θ̂‖² − θM²
+  if (params_.projection == Projection::kSmooth) return ProjectSmoothly(theta, gamma_tau, outward);
   if (theta.squaredNorm() < bound2 || outward <= 0) return gamma_tau;
   ParameterVector gamma_theta(theta.size());
   GammaTimes(params_.gamma, theta.data(), gamma_theta.data());
   return gamma_tau - gamma_theta * (outward / theta.dot(gamma_theta));
 }
 
+ParameterVector PpcBackstepping::ProjectSmoothly(Eigen::Ref<const Eigen::VectorXd> theta,
+                                                 Eigen::Ref<const Eigen::VectorXd> gamma_tau, double outward) const {
+  const double eps = params_.projection_width, bound = params_.theta_max;
+  const double layer = (theta.squaredNorm() - bound * bound) / (eps * eps + 2 * eps * bound);  // 𝒫: 0 → 1 across ε
+  if (layer <= 0 || outward <= 0) return gamma_tau;
+  ParameterVector gamma_theta(theta.size());
+  GammaTimes(params_.gamma, theta.data(), gamma_theta.data());
+  return gamma_tau - gamma_theta * (std::min(1.0, layer) * outward / theta.dot(gamma_theta));
+}
+
+double PpcBackstepping::ThetaBound() const {
+  return params_.projection == Projection::kSmooth ? params_.theta_max + params_.projection_width : params_.theta_max;
+}
+
 void PpcBackstepping::ProjectState(Eigen::VectorXd* s) const {
+  const double bound = ThetaBound();
   const double norm = s->head(r_).norm();
-  if (norm > params_.theta_max) {
-    s->head(r_) *= params_.theta_max / norm;
-    // Rounding can leave the scaled norm an ulp above θM; shrink until it is not.
-    while (s->head(r_).norm() > params_.theta_max) s->head(r_) *= std::nextafter(1.0, 0.0);
+  if (norm > bound) {
+    s->head(r_) *= bound / norm;
+    // Rounding can leave the scaled norm an ulp above the bound; shrink until it is not.
+    while (s->head(r_).norm() > bound) s->head(r_) *= std::nextafter(1.0, 0.0);
   }
   if (delta_index_ >= 0) (*s)[delta_index_] = std::max(0.0, (*s)[delta_index_]);
   if (psi_index_ >= 0) (*s)[psi_index_] = std::clamp((*s)[psi_index_], params_.psi_inf, 1.0);

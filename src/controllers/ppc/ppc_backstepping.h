@@ -17,7 +17,11 @@
 //   v = (1/b)[−c_n z_n − C_{n−1} − θ̂ᵀω_n + Σ_k ∂α_{n−1}/∂x_k x_{k+1} + ∂α_{n−1}/∂s
 //        + ∂α_{n−1}/∂θ̂ θ̂̇ + Σ_{k=2}^{n−1} z_k ∂α_{k−1}/∂θ̂ Γω_n − κ(Σ_k (∂α_{n−1}/∂x_k)² + 1) z_n] − λξ
 //   (n = 1: v = α1/b), C_1 = μ1 z1, C_{n−1} = z_{n−1} (n ≥ 3),
-//   θ̂̇ = Proj(Γ τn) onto the ball ‖θ̂‖ ≤ θM (Krstić, Kanellakopoulos, Kokotović 1995),
+//   θ̂̇ = Proj(Γ τn) onto the ball ‖θ̂‖ ≤ θM (Krstić, Kanellakopoulos, Kokotović 1995,
+//        Appendix E): Γτ − c(θ̂)·Γθ̂ (θ̂ᵀΓτ)/(θ̂ᵀΓθ̂) when θ̂ᵀΓτ > 0 and c(θ̂) > 0, else Γτ, with
+//        discontinuous (the paper's): c = 1 on and outside ‖θ̂‖ = θM, 0 inside;
+//        smooth: c = min(1, 𝒫), 𝒫 = (‖θ̂‖² − θM²)/(ε² + 2εθM): locally Lipschitz, θ̂ kept in
+//        ‖θ̂‖ ≤ θM + ε, and −θ̃ᵀΓ⁻¹Proj(Γτ) ≤ −θ̃ᵀτ for every ‖θ‖ ≤ θM as with the other;
 //   ξ̇ = −λ ξ + h(v) − v, h(v) = ū tanh(v/ū)  (17), ξ(0) = 0,
 // κ = 1 when nonlinear_damping is on (Table II's damping terms), else 0. β^(1) … β^(n) come
 // from decay_envelope.h; every partial derivative from automatic differentiation (dual.h).
@@ -28,6 +32,8 @@
 //   psi_inf      [-]       Ψ∞ ∈ (0, 1): steady-state bound, P → Ψ∞ (in units of e)
 //   theta_max    [-]       θM > 0, bound on ‖θ‖ and on ‖θ̂‖ via the projection
 //   theta_hat0   [-]       θ̂(0), ‖θ̂(0)‖ ≤ θM (default 0)
+//   projection   discontinuous | smooth: the operator above (default discontinuous)
+//   projection_width [-]   ε > 0 of the smooth operator (smooth only)
 //   phi1 … phin  [-]       regressors φ_i, r expressions each (or matrices Φ_i, φ_i = Φ_i x);
 //                          φ_i may read x1 … x_i only (strict-feedback form)
 //   input_gain   [x_n/u/s] b > 0 (default 1)
@@ -74,6 +80,7 @@ enum class PsiForm { kLiteral, kRate };
 enum class DeltaDdot { kModel, kNeglect };
 enum class AdaptationTerm { kProjected, kTable };
 enum class DeltaUpdate { kExponential, kEuler };
+enum class Projection { kDiscontinuous, kSmooth };
 
 struct PpcParams {
   DecayLaw decay = DecayLaw::kAdaptive;
@@ -81,6 +88,8 @@ struct PpcParams {
   Eigen::MatrixXd gamma;
   double psi_inf = 0.0;
   double theta_max = 0.0;
+  Projection projection = Projection::kDiscontinuous;
+  double projection_width = 0.0;  // ε of the smooth operator
   Eigen::VectorXd theta_hat0;
   std::vector<Regressor> phi;  // φ1 … φn
   double input_gain = 1.0;     // b
@@ -111,8 +120,10 @@ class PpcBackstepping final : public Controller {
   std::string InputLimitKey() const override { return params_.saturation ? "saturation" : ""; }
 
   // Projection of Krstić et al. for the ball ‖θ̂‖ ≤ θM: Γτ, minus its outward normal part
-  // when θ̂ is on (or beyond) the boundary and Γτ points out.
+  // (all of it, or c(θ̂) of it for the smooth operator) when Γτ points out.
   ParameterVector Project(Eigen::Ref<const Eigen::VectorXd> theta_hat, Eigen::Ref<const Eigen::VectorXd> gamma_tau) const;
+  // The ball ProjectState keeps θ̂ in: θM, or θM + ε for the smooth operator.
+  double ThetaBound() const;
   // μ0 of (8) from the initial state (sappc).
   double InitialMu0(const ControlContext& context) const;
   const PpcParams& params() const { return params_; }
@@ -126,6 +137,8 @@ class PpcBackstepping final : public Controller {
   void CheckRegressors();  // sets r_
   void CheckGamma() const;
   void DeclareOutputs();
+  ParameterVector ProjectSmoothly(Eigen::Ref<const Eigen::VectorXd> theta_hat, Eigen::Ref<const Eigen::VectorXd> gamma_tau,
+                                  double outward) const;
   EnvelopeInput EnvelopeAt(const ControlContext& context, const Eigen::VectorXd& state) const;
   RecursionInput RecursionAt(const ControlContext& context, const Eigen::VectorXd& state,
                              const std::array<double, kMaxPlantOrder + 1>& beta) const;
