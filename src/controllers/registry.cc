@@ -198,7 +198,10 @@ bool UnregisterController(const std::string& name) {
   return true;
 }
 
-std::unique_ptr<Controller> MakeController(YamlSection& section, int plant_order) {
+namespace {
+
+// The entry of section.name made from the section (MakeController without the hint).
+std::unique_ptr<Controller> MakeControllerEntry(YamlSection& section, int plant_order) {
   const std::vector<ControllerEntry> registry = ControllerRegistry();
   std::vector<std::string> names;
   for (const auto& entry : registry) names.push_back(entry.name);
@@ -223,6 +226,28 @@ std::unique_ptr<Controller> MakeController(YamlSection& section, int plant_order
     }
   }
   section.Fail("name", "no controller named '" + name + "'");
+}
+
+// A key the file wrote for another controller, left behind when --set or --grid switched
+// controller.name: the message says how to switch the whole section.
+[[noreturn]] void RethrowWithSwitchHint(const ConfigError& error, const YamlSection& section, const std::string& name) {
+  const std::string what = error.what();
+  const auto flag = section.origin().overridden.find(section.FullKey("name"));
+  if (flag == section.origin().overridden.end() || what.find("unknown key") == std::string::npos) throw error;
+  throw ConfigError(what + "; " + flag->second + " switched controller.name to '" + name +
+                    "', and the file's keys are for its own controller: switch the whole section instead, "
+                    "e.g. --set 'controller={name: " + name + ", …}' with " + name +
+                    "'s keys (docs/controllers.md), or use a scenario file written for " + name);
+}
+
+}  // namespace
+
+std::unique_ptr<Controller> MakeController(YamlSection& section, int plant_order) {
+  try {
+    return MakeControllerEntry(section, plant_order);
+  } catch (const ConfigError& error) {
+    RethrowWithSwitchHint(error, section, section.Has("name") ? section.Resolved()["name"].as<std::string>("") : "");
+  }
 }
 
 }  // namespace ppcbed

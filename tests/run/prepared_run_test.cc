@@ -147,3 +147,34 @@ TEST(PreparedRunTest, OutputFolderHoldingARunIsRefusedWithoutForce) {
 
 }  // namespace
 }  // namespace ppcbed
+
+namespace ppcbed {
+namespace {
+
+// --set controller.name=gppc on a sappc file leaves sappc's keys behind: the message says how
+// to switch the whole section, and that way works.
+TEST(PreparedRunTest, AControllerSwitchBySetSaysHowToSwitchTheSection) {
+  const std::string file = testing::SourcePath("scenarios/paper/e3_sappc.yaml");
+  try {
+    PrepareRun(file, {"controller.name=gppc"});
+    FAIL() << "sappc's rho1 was accepted for gppc";
+  } catch (const ConfigError& error) {
+    const std::string what = error.what();
+    EXPECT_NE(what.find("controller.rho1: unknown key"), std::string::npos) << what;
+    EXPECT_NE(what.find("--set switched controller.name to 'gppc'"), std::string::npos) << what;
+    EXPECT_NE(what.find("--set 'controller={name: gppc, …}'"), std::string::npos) << what;
+  }
+  const PreparedRun run = PrepareRun(
+      file, {"controller={name: gppc, c: [20, 25], gamma: 1, psi_inf: 0.01, lambda: 20, theta_max: 10, "
+             "phi1: [[0, 0], [0, 0]], phi2: [[1, 0], [0, 1]], delta: 3}"});
+  EXPECT_EQ(run.controller_name, "gppc");
+  try {
+    PrepareRun(file, {"controller.rho9=1"});  // not a switch: no hint
+    FAIL();
+  } catch (const ConfigError& error) {
+    EXPECT_EQ(std::string(error.what()).find("switched"), std::string::npos) << error.what();
+  }
+}
+
+}  // namespace
+}  // namespace ppcbed
