@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "cli/console_observer.h"
+#include "base/number_format.h"
 #include "cli/exit_codes.h"
 #include "cli/subcommands.h"
 #include "cli/video_flags.h"
@@ -30,7 +31,7 @@ int PrintOutcome(const CompareOptions& o, const CompareOutcome& r) {
   for (const auto& file : r.figure_files) std::cout << "  " << file << "\n";
   std::cout << "  " << r.md_path << "\n";
   if (r.video) {
-    std::cout << "  " << r.video->path << " (" << r.video->frames << " frames, " << r.video->seconds << " s to render"
+    std::cout << "  " << r.video->path << " (" << r.video->frames << " frames, " << FormatSignificant(r.video->seconds, 3) << " s to render"
               << (r.video->complete ? "" : ", stopped early") << ")\n";
   }
   std::cout << "  " << WriteCompareReport(o.out_dir, r.dirs, r.labels) << "\n";
@@ -43,7 +44,9 @@ Subcommand AddCompareCommand(CLI::App& app) {
   auto o = std::make_shared<CompareOptions>();
   auto video = std::make_shared<VideoFlags>();
   CLI::App* compare = app.add_subcommand("compare", "run 2-3 scenarios side by side: compare.md, plots, and with --video one video");
-  compare->add_option("scenarios", o->scenarios, "scenario YAML files")->required()->expected(2, 3);
+  compare->add_option("scenarios", o->scenarios, "two or three scenario YAML files")
+      ->required()
+      ->expected(-2);  // at least two; RunCompare refuses a fourth (CLI11 would print "(2x)" for 2..3)
   compare->add_option("--out", o->out_dir, "output folder (one subfolder per run)")->required();
   compare->add_option("--set", o->sets, "override a key in every scenario (repeatable)");
   compare->add_flag("--force", o->force, "replace a comparison already in the output folder");

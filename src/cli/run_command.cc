@@ -5,6 +5,7 @@
 #include <iostream>
 #include <memory>
 
+#include "base/number_format.h"
 #include "cli/exit_codes.h"
 #include "cli/stop_signal.h"
 #include "cli/subcommands.h"
@@ -28,8 +29,8 @@ struct RunOptions {
 void PrintReport(const PreparedRun& run, const RunReport& report, const fs::path& dir) {
   const RunMetrics& m = report.metrics;
   std::cout << "ppcbed run: " << ToString(m.status) << " (" << run.controller_name << ", t = " << m.end_time << " s of "
-            << run.options.duration << " s, " << m.control_updates << " control updates, " << report.wall_time_s
-            << " s wall)\n";
+            << run.options.duration << " s, " << m.control_updates << " control updates, "
+            << FormatSignificant(report.wall_time_s, 3) << " s wall)\n";
   if (!m.reason.empty()) std::cout << "  " << m.reason << "\n";
   std::cout << "  " << (dir / "trace.csv").string() << "\n  " << (dir / "summary.json").string() << "\n  "
             << (dir / "scenario.resolved.yaml").string() << "\n";
@@ -55,7 +56,7 @@ int Run(const RunOptions& o) {
   if (video) {
     const std::string png = (dir / "plot.png").string();
     PlotRun(o.out, png);
-    std::cout << "  " << video->path << " (" << video->frames << " frames, " << video->seconds << " s to render"
+    std::cout << "  " << video->path << " (" << video->frames << " frames, " << FormatSignificant(video->seconds, 3) << " s to render"
               << (video->complete ? "" : ", stopped early") << ")\n  " << png << "\n";
   }
   for (const auto& w : report.metrics.warnings) std::cout << "  MuJoCo warning: " << w << "\n";
