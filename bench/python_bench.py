@@ -98,7 +98,7 @@ def trace_access():
     e = res.trace["e"]
     view = time.perf_counter() - start
     start = time.perf_counter()
-    copy = np.array(e)
+    np.array(e)  # what a copy of the column would cost
     copied = time.perf_counter() - start
     print(f"3. trace of {res.trace.rows} rows x {len(res.trace)} columns: res.trace['e'] in {view * 1e6:.1f} us, "
           f"a view: {np.shares_memory(e, res.trace.values)} (a copy of it: {copied * 1e3:.2f} ms)")
