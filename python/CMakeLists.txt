@@ -16,7 +16,7 @@ set(PPCBED_PYTHON_SITE ${ppcbed_python_purelib} CACHE PATH "Where `cmake --insta
 set(package_dir ${PROJECT_BINARY_DIR}/python/ppcbed)
 pybind11_add_module(_ppcbed MODULE NO_EXTRAS
   src/module.cc src/python_bench.cc src/python_controller.cc src/python_errors.cc src/python_runs.cc src/python_simulation.cc
-  src/python_interrupt.cc src/python_studies.cc src/python_yaml.cc)
+  src/python_interrupt.cc src/python_roles.cc src/python_studies.cc src/python_yaml.cc)
 target_include_directories(_ppcbed PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(_ppcbed PRIVATE ppcbed_library)
 target_compile_options(_ppcbed PRIVATE ${PPCBED_WARNINGS})

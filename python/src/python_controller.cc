@@ -11,17 +11,19 @@
 #include "bindings.h"
 #include "config/yaml_section.h"
 #include "loop/controller_failure.h"
+#include "python_roles.h"
 #include "python_yaml.h"
 
 namespace ppcbed::python {
 namespace {
 
-OutputRole RoleNamed(const std::string& role, const std::string& where) {
-  if (role == "plain") return OutputRole::kPlain;
-  if (role == "funnel") return OutputRole::kFunnel;
-  if (role == "funnel_index") return OutputRole::kFunnelIndex;
-  if (role == "decay_rate") return OutputRole::kDecayRate;
-  throw InputError(where + ": role '" + role + "' is not one of plain, funnel, funnel_index, decay_rate");
+// A role a controller may declare for a signal (the loop's own columns have the others).
+OutputRole SignalRole(const std::string& role, const std::string& where) {
+  const std::optional<OutputRole> named = RoleNamed(role);
+  const bool declarable = named && (*named == OutputRole::kPlain || *named == OutputRole::kFunnel ||
+                                    *named == OutputRole::kFunnelIndex || *named == OutputRole::kDecayRate);
+  if (!declarable) throw InputError(where + ": role '" + role + "' is not one of plain, funnel, funnel_index, decay_rate");
+  return *named;
 }
 
 // `states` or `signals` of a Python controller: entries "name", (name, unit) or (name, unit, role).
@@ -40,7 +42,7 @@ OutputLayout Declared(const py::object& impl, const char* attribute, const std::
       throw InputError(where + ": each entry is a name, (name, unit) or (name, unit, role)");
     }
     const std::string unit = parts.size() > 1 ? parts[1] : "-";
-    const OutputRole role = parts.size() > 2 ? RoleNamed(parts[2], where) : OutputRole::kPlain;
+    const OutputRole role = parts.size() > 2 ? SignalRole(parts[2], where) : OutputRole::kPlain;
     try {
       if (role == OutputRole::kPlain) {
         layout.Add(parts[0], unit);

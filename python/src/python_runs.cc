@@ -3,40 +3,22 @@
 #include <pybind11/stl.h>
 
 #include <chrono>
-#include <cmath>
-#include <fstream>
 #include <memory>
 
 #include "bindings.h"
-#include "loop/closed_loop_recorder.h"
+#include "loop/sampled_loop.h"
 #include "python_controller.h"
 #include "python_interrupt.h"
+#include "python_roles.h"
 #include "python_yaml.h"
 #include "render/trace_plot.h"
 #include "report/reports.h"
 #include "run/run_folder.h"
 #include "run/summary_json.h"
 #include "study/run_execution.h"
-#include "trace/trace_reader.h"
 
 namespace ppcbed::python {
 namespace {
-
-const char* RoleName(OutputRole role) {
-  switch (role) {
-    case OutputRole::kPlain: return "plain";
-    case OutputRole::kTime: return "time";
-    case OutputRole::kState: return "state";
-    case OutputRole::kReference: return "reference";
-    case OutputRole::kError: return "error";
-    case OutputRole::kCommand: return "command";
-    case OutputRole::kApplied: return "applied";
-    case OutputRole::kFunnel: return "funnel";
-    case OutputRole::kFunnelIndex: return "funnel_index";
-    case OutputRole::kDecayRate: return "decay_rate";
-  }
-  return "plain";
-}
 
 struct RunOutput {
   std::string summary_json;
@@ -45,22 +27,6 @@ struct RunOutput {
   std::string video;            // video.mp4, when rendered
   bool interrupted = false;
 };
-
-// ExecuteRuns takes no copy sink: the trace it wrote is read back into `copy`, with the
-// columns' units and roles of the run's layout.
-void CopyTraceFile(const PreparedRun& run, const std::string& path, TraceSink* copy) {
-  const OutputLayout layout = TraceLayout(run.plant->order(), *run.controller, run.options.sensors.Active());
-  copy->Begin(layout);
-  std::ifstream file(path);
-  std::string header, first_row;
-  if (!std::getline(file, header) || !std::getline(file, first_row)) return;  // a run that ended at t = 0
-  const TraceTable table(path);
-  std::vector<double> row(static_cast<size_t>(layout.size()));
-  for (size_t r = 0; r < table.rows(); ++r) {
-    for (int c = 0; c < layout.size(); ++c) row[static_cast<size_t>(c)] = table.Column(layout[c].name)[r];
-    copy->Row(row);
-  }
-}
 
 // The run into `out` as `ppcbed run` makes it: trace, summary, resolved scenario, report.html;
 // with `video`, video.mp4 and plot.png too. The GIL is released by the caller.
@@ -75,9 +41,9 @@ RunOutput RunIntoFolder(PreparedRun& run, const std::string& out, bool force, bo
     VideoRequest request;
     request.path = out + "/video.mp4";
     std::optional<VideoResult> result;
-    ExecuteRuns(runs, {out}, stop, &request, &result);
+    const std::vector<TraceSink*> copies = {copy};
+    ExecuteRuns(runs, {out}, stop, &request, &result, &copies);
     run = std::move(runs.front());
-    CopyTraceFile(run, out + "/trace.csv", copy);
     PlotRun(out, out + "/plot.png");
     if (result) o.video = result->path;
   } else {
@@ -128,8 +94,7 @@ PreparedRun PrepareFor(const std::string& scenario, const std::vector<std::strin
 }
 
 long TraceRows(const PreparedRun& run) {
-  const double updates = std::floor(run.options.duration / run.options.control_period + 1e-9);
-  return static_cast<long>(updates / run.options.trace_every) + 2;
+  return ControlUpdates(run.options, run.plant->order()) / run.options.trace_every + 2;
 }
 
 py::tuple TraceArrays(ArrayTraceSink& trace) {

@@ -11,6 +11,8 @@
 #include "study/sweep/sweep_grid.h"
 
 namespace ppcbed::python {
+
+namespace py = pybind11;
 namespace {
 
 // Progress to `callback(event, a, b, c)`: ("progress", unit, done, total), ("end", …),

@@ -7,6 +7,7 @@
 
 #include "base/config_error.h"
 #include "render/trace_feed.h"
+#include "trace/array_trace_sink.h"
 #include "run/model_cache.h"
 
 namespace ppcbed {
@@ -70,14 +71,16 @@ VideoSummary SummaryOf(const VideoResult& result, const VideoScenario& video, co
 // for the caller.
 struct RunSlot {
   std::unique_ptr<RunFolder> folder;
-  std::unique_ptr<TraceFeed> feed;  // null without a video: the feed keeps every row in memory
+  std::unique_ptr<TeeTraceSink> tee;  // trace.csv and the caller's copy, when there is one
+  TraceSink* sink = nullptr;          // the folder's trace, or the tee
+  std::unique_ptr<TraceFeed> feed;    // null without a video: the feed keeps every row in memory
   std::exception_ptr failure;
 };
 
 void Simulate(PreparedRun& run, RunSlot& slot, RunReport& report, const std::atomic<bool>* stop) {
   const auto start = std::chrono::steady_clock::now();
   try {
-    report.metrics = SimulatePrepared(run, slot.feed ? slot.feed.get() : slot.folder->trace(), stop);
+    report.metrics = SimulatePrepared(run, slot.feed ? slot.feed.get() : slot.sink, stop);
     slot.folder->CloseTrace();
   } catch (...) {
     slot.failure = std::current_exception();
@@ -90,8 +93,9 @@ void Simulate(PreparedRun& run, RunSlot& slot, RunReport& report, const std::ato
 
 std::vector<RunReport> ExecuteRuns(std::vector<PreparedRun>& runs, const std::vector<std::string>& out_dirs,
                                    const std::atomic<bool>* stop, const VideoRequest* video,
-                                   std::optional<VideoResult>* video_result) {
+                                   std::optional<VideoResult>* video_result, const std::vector<TraceSink*>* copies) {
   if (runs.size() != out_dirs.size()) throw std::invalid_argument("one output folder per run");
+  if (copies != nullptr && copies->size() != runs.size()) throw std::invalid_argument("one copy sink per run");
   std::vector<SharedModel> video_models;
   std::unique_ptr<VideoRecorder> recorder = video != nullptr ? MakeRecorder(runs, *video, &video_models) : nullptr;
 
@@ -100,8 +104,14 @@ std::vector<RunReport> ExecuteRuns(std::vector<PreparedRun>& runs, const std::ve
   std::vector<RunSlot> slots(n);
   for (size_t i = 0; i < n; ++i) {
     reports[i].out_dir = out_dirs[i];
-    slots[i].folder = std::make_unique<RunFolder>(runs[i], out_dirs[i]);
-    if (recorder) slots[i].feed = std::make_unique<TraceFeed>(slots[i].folder->trace());
+    RunSlot& slot = slots[i];
+    slot.folder = std::make_unique<RunFolder>(runs[i], out_dirs[i]);
+    slot.sink = slot.folder->trace();
+    if (copies != nullptr && (*copies)[i] != nullptr) {
+      slot.tee = std::make_unique<TeeTraceSink>(slot.sink, (*copies)[i]);
+      slot.sink = slot.tee.get();
+    }
+    if (recorder) slot.feed = std::make_unique<TraceFeed>(slot.sink);
   }
   std::vector<std::thread> threads;
   for (size_t i = 0; i < n; ++i) {

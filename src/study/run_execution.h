@@ -11,6 +11,7 @@
 
 #include "render/video_recorder.h"
 #include "run/run_folder.h"
+#include "trace/trace_sink.h"
 
 namespace ppcbed {
 
@@ -23,10 +24,12 @@ struct VideoRequest {
 // by side into one MP4 while they simulate (the GL context exists only then) and fills
 // `video_result`. A stop request ends the runs and the video (playable, frames so far); a
 // run whose simulation had finished before the video was stopped is summarised as
-// interrupted. Throws RenderError before anything runs when the video cannot be set up,
-// IoError on a write failure.
+// interrupted. With `copies`, run i's trace rows also go to (*copies)[i] (may be null), from
+// its simulation thread. Throws RenderError before anything runs when the video cannot be set
+// up, IoError on a write failure.
 std::vector<RunReport> ExecuteRuns(std::vector<PreparedRun>& runs, const std::vector<std::string>& out_dirs,
                                    const std::atomic<bool>* stop, const VideoRequest* video,
-                                   std::optional<VideoResult>* video_result);
+                                   std::optional<VideoResult>* video_result,
+                                   const std::vector<TraceSink*>* copies = nullptr);
 
 }  // namespace ppcbed
